@@ -1,0 +1,42 @@
+cmake_minimum_required(VERSION 3.16)
+project(afpack CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# CGAL's precondition checks stay on in every build: with -DNDEBUG CGAL turns
+# violated preconditions into hangs or wrong answers (CGAL-NOTES). We keep our own
+# asserts on as well; they are cheap.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2")
+
+find_package(CGAL REQUIRED)
+find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(benchmark QUIET)
+
+# Same bits on every machine: no fused multiply-add contraction (determinism).
+set(AFPACK_WARNINGS -Wall -Wextra -Wpedantic -Werror -ffp-contract=off)
+# Units that instantiate CGAL's Boolean operations trip GCC 12 false positives inside
+# CGAL's own headers (array-bounds, maybe-uninitialized); only those units relax them.
+set(AFPACK_CGAL_HEAVY -Wno-array-bounds -Wno-maybe-uninitialized)
+
+# Geometry core: one translation unit per kernel instantiates all templated code.
+add_library(afpack_core STATIC
+  src/core/detmath.cpp src/core/rng.cpp src/core/distribution.cpp src/core/shape.cpp
+  src/geometry/hull.cpp src/geometry/gjk.cpp src/geometry/kernel_mode.cpp
+  src/geometry/instantiate_fast.cpp src/geometry/instantiate_filtered.cpp
+  src/geometry/instantiate_exact.cpp)
+target_include_directories(afpack_core PUBLIC include PRIVATE src)
+target_link_libraries(afpack_core PUBLIC CGAL::CGAL)
+target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
+
+add_executable(afpack src/cli/main.cpp)
+target_link_libraries(afpack PRIVATE afpack_core)
+target_compile_options(afpack PRIVATE ${AFPACK_WARNINGS})
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(tools)

@@ -1,0 +1,31 @@
+// Plain double 2-vectors and polygon views: the storage format of every particle and
+// boundary. Exact modes read these doubles as exact inputs (they never store
+// constructed values), so no exact number grows along the front (CGAL-NOTES).
+#pragma once
+#include <cmath>
+
+namespace afpack {
+
+struct Vec2 {
+  double x = 0, y = 0;
+};
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator-(Vec2 a) { return {-a.x, -a.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline bool operator==(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm2(Vec2 a) { return dot(a, a); }
+inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+
+/// A read-only convex polygon: n >= 2 vertices, counter-clockwise. n == 2 is a segment
+/// (a degenerate "2-gon"), which lets the locus and contact code treat walls and
+/// particles with one code path (Xia Alg. 1 and Alg. 2 are then the same merge).
+struct Poly_view {
+  const Vec2* p = nullptr;
+  int n = 0;
+  const Vec2& operator[](int i) const { return p[i]; }
+};
+
+}  // namespace afpack

@@ -1,0 +1,41 @@
+// Placing a new particle in contact with two front elements (Xia §2.2, Alg. 3, Fig. 4):
+// two polygons (4A), a polygon and a boundary line (4B), two lines (4C).
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "afpack/core/vec2.h"
+
+namespace afpack {
+
+/// A front element as the placement sees it: a particle (stored vertices and its
+/// reference point) or a boundary segment (from -> to, the domain on its left).
+struct Element {
+  enum class Kind { polygon, segment } kind = Kind::polygon;
+  Poly_view poly;  ///< polygon: its vertices; segment: 2 points (from, to)
+  Vec2 ref;        ///< polygon: its reference point (centroid); unused for segments
+  static Element polygon(Poly_view p, Vec2 c) { return {Kind::polygon, p, c}; }
+  static Element segment(const Vec2* two) { return {Kind::segment, {two, 2}, two[0]}; }
+};
+
+/// Reusable scratch so that placement does not allocate in the hot path.
+template <class K>
+struct Placement_scratch {
+  std::vector<typename K::Point_2> locus_d, locus_e, candidates;
+};
+
+/// Alg. 3: the reference point c of the new particle (vertex offsets `shape`) such
+/// that it touches d and e. Among all points of the two loci's boundary intersection:
+///  - a segment element only admits points with c strictly on its inner (left) side;
+///  - the point must lie strictly right of the oriented front segment ref(d) -> ref(e),
+///    where a segment's ref is its point nearest to the other element's ref (for two
+///    segments the side rule is skipped: the inner-side rule already decides);
+///  - of the admissible points the one farthest right of that line wins, ties broken
+///    by the lexicographically smallest (x, y). Where the loci share a collinear piece
+///    its two endpoints are the candidates, so the rule picks one of them.
+/// Returns nullopt when the loci do not meet on the admissible side ("no placement").
+template <class K>
+std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
+                                         Placement_scratch<K>& scratch);
+
+}  // namespace afpack

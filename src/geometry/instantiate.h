@@ -1,0 +1,14 @@
+// Explicit instantiation of the whole kernel-templated geometry core for one kernel K.
+// Each instantiate_<mode>.cpp includes this once, so CGAL is compiled once per kernel.
+#pragma once
+#include "contact_impl.h"
+#include "locus_impl.h"
+#include "placement_impl.h"
+
+#define AFPACK_INSTANTIATE_GEOMETRY(K)                                                                     \
+  template void minkowski_locus<K>(Poly_view, Poly_view, std::vector<K::Point_2>&);                        \
+  template Contact_state polygon_contact<K>(const K::Point_2*, int, const K::Point_2*, int);               \
+  template Contact_state polygon_contact<K>(Poly_view, Poly_view);                                         \
+  template Wall_state wall_contact<K>(const K::Point_2*, int, Vec2, Vec2);                                 \
+  template Wall_state wall_contact<K>(Poly_view, Vec2, Vec2);                                              \
+  template std::optional<K::Point_2> place<K>(const Element&, const Element&, Poly_view, Placement_scratch<K>&);

@@ -1,0 +1,74 @@
+// Definitions of the kernel-templated locus; included only by instantiate_*.cpp.
+#pragma once
+#include <CGAL/enum.h>
+
+#include "afpack/geometry/locus.h"
+
+namespace afpack::detail {
+
+// Half-plane index of a direction: 0 for angles in [0, pi), 1 for [pi, 2 pi).
+template <class K>
+int half_turn(const typename K::Vector_2& v) {
+  const CGAL::Sign sy = CGAL::sign(v.y());
+  return (sy == CGAL::POSITIVE || (sy == CGAL::ZERO && CGAL::sign(v.x()) == CGAL::POSITIVE)) ? 0 : 1;
+}
+
+// -1 if u's angle in [0, 2 pi) is smaller than v's, +1 if larger, 0 if equal.
+template <class K>
+int compare_angle(const typename K::Vector_2& u, const typename K::Vector_2& v) {
+  const int hu = half_turn<K>(u), hv = half_turn<K>(v);
+  if (hu != hv) return hu < hv ? -1 : 1;
+  const CGAL::Orientation o = K().orientation_2_object()(u, v);
+  return o == CGAL::LEFT_TURN ? -1 : (o == CGAL::RIGHT_TURN ? 1 : 0);
+}
+
+// Index of the lowest vertex, leftmost among equals: the merge starts there, so both
+// edge sequences run through angles [0, 2 pi) in order.
+template <class K>
+int lowest_vertex(const std::vector<typename K::Point_2>& p) {
+  auto cmp = K().compare_yx_2_object();
+  int best = 0;
+  for (int i = 1; i < static_cast<int>(p.size()); ++i)
+    if (cmp(p[i], p[best]) == CGAL::SMALLER) best = i;
+  return best;
+}
+
+}  // namespace afpack::detail
+
+namespace afpack {
+
+template <class K>
+void minkowski_locus(Poly_view a, Poly_view b, std::vector<typename K::Point_2>& out) {
+  using P = typename K::Point_2;
+  using V = typename K::Vector_2;
+  // Thread-local scratch: the hot path reuses capacity instead of allocating.
+  thread_local std::vector<P> pa, pb;
+  pa.clear();
+  pb.clear();
+  for (int i = 0; i < a.n; ++i) pa.emplace_back(a[i].x, a[i].y);
+  for (int j = 0; j < b.n; ++j) pb.emplace_back(-b[j].x, -b[j].y);  // -B: still CCW (rotation by pi)
+  const int n = a.n, m = b.n;
+  const int ia = detail::lowest_vertex<K>(pa), ib = detail::lowest_vertex<K>(pb);
+  auto vec = K().construct_vector_2_object();
+  auto add = K().construct_translated_point_2_object();
+  const P origin = CGAL::ORIGIN;
+  out.clear();
+  int i = 0, j = 0;
+  while (i < n || j < m) {
+    const P& pi = pa[(ia + i) % n];
+    const P& pj = pb[(ib + j) % m];
+    out.push_back(add(pi, vec(origin, pj)));
+    int take;  // -1: edge of A, +1: edge of B, 0: both (parallel, same direction)
+    if (i == n) take = 1;
+    else if (j == m) take = -1;
+    else {
+      const V ea = vec(pi, pa[(ia + i + 1) % n]);
+      const V eb = vec(pj, pb[(ib + j + 1) % m]);
+      take = detail::compare_angle<K>(ea, eb);
+    }
+    if (take <= 0) ++i;
+    if (take >= 0) ++j;
+  }
+}
+
+}  // namespace afpack

@@ -1,0 +1,145 @@
+// Oracle: our O(n+m) locus against CGAL::minkowski_sum_2 on Epeck (and, for segments,
+// against the exact convex hull of the two translated copies): the symmetric difference
+// must be empty. Integer-coordinate inputs make every kernel exact, so fast and
+// filtered must then give the same vertices as exact.
+#include <gtest/gtest.h>
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/convex_hull_2.h>
+#include <CGAL/minkowski_sum_2.h>
+
+#include "afpack/core/shape.h"
+#include "afpack/geometry/hull.h"
+#include "afpack/geometry/kernels.h"
+#include "afpack/geometry/locus.h"
+
+using namespace afpack;
+using EK = Exact_kernel;
+using Poly = CGAL::Polygon_2<EK>;
+
+namespace {
+
+Poly to_poly(const std::vector<Vec2>& v) {
+  Poly p;
+  for (const Vec2& q : v) p.push_back(EK::Point_2(q.x, q.y));
+  return p;
+}
+
+// Returns true if the symmetric difference of ours and the oracle is empty.
+bool same_region(const std::vector<EK::Point_2>& ours, const CGAL::Polygon_with_holes_2<EK>& oracle) {
+  Poly p(ours.begin(), ours.end());
+  if (!p.is_simple() || !p.is_convex() || p.orientation() != CGAL::COUNTERCLOCKWISE) return false;
+  std::vector<CGAL::Polygon_with_holes_2<EK>> diff;
+  CGAL::symmetric_difference(CGAL::Polygon_with_holes_2<EK>(p), oracle, std::back_inserter(diff));
+  return diff.empty();
+}
+
+CGAL::Polygon_with_holes_2<EK> oracle_sum(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  std::vector<Vec2> nb;
+  for (const Vec2& q : b) nb.push_back(-q);
+  if (a.size() == 2) {  // a segment: hull of the two translated copies of -B
+    std::vector<EK::Point_2> pts, hull;
+    for (const Vec2& w : a)
+      for (const Vec2& q : nb) pts.emplace_back(EK::FT(w.x) + EK::FT(q.x), EK::FT(w.y) + EK::FT(q.y));
+    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
+    return CGAL::Polygon_with_holes_2<EK>(Poly(hull.begin(), hull.end()));
+  }
+  return CGAL::minkowski_sum_2(to_poly(a), to_poly(nb));
+}
+
+std::vector<Vec2> random_poly(Rng& rng, double size, Vec2 at) {
+  const Shape s = make_random_convex(3 + static_cast<int>(rng.below(14)), rng);
+  std::vector<Vec2> v;
+  transform_shape(s, 6.283185307179586 * rng.uniform01(), size, size, v);
+  for (Vec2& p : v) p = p + at;
+  return convex_hull_exact(v);
+}
+
+void expect_locus(const std::vector<Vec2>& a, const std::vector<Vec2>& b, const char* what) {
+  std::vector<EK::Point_2> out;
+  minkowski_locus<EK>({a.data(), (int)a.size()}, {b.data(), (int)b.size()}, out);
+  EXPECT_TRUE(same_region(out, oracle_sum(a, b))) << what;
+  // No collinear vertices in the output.
+  const int n = static_cast<int>(out.size());
+  for (int i = 0; i < n; ++i)
+    ASSERT_EQ(CGAL::orientation(out[i], out[(i + 1) % n], out[(i + 2) % n]), CGAL::LEFT_TURN) << what;
+}
+
+}  // namespace
+
+TEST(Locus, RandomConvexPairsMatchMinkowskiSum) {
+  Rng rng(11);
+  for (int i = 0; i < 150; ++i) {
+    const auto a = random_poly(rng, 0.3 + 3 * rng.uniform01(), {10 * rng.uniform01(), -5 * rng.uniform01()});
+    const auto b = random_poly(rng, 0.3 + 3 * rng.uniform01(), {0, 0});
+    expect_locus(a, b, "random");
+  }
+}
+
+TEST(Locus, SegmentLociMatchHullOfTranslates) {  // Alg. 2
+  Rng rng(12);
+  for (int i = 0; i < 100; ++i) {
+    const std::vector<Vec2> w{{10 * rng.uniform01(), 10 * rng.uniform01()}, {10 * rng.uniform01(), 10 * rng.uniform01()}};
+    expect_locus(w, random_poly(rng, 1.0, {0, 0}), "segment");
+  }
+  // Segments parallel to an edge of B: horizontal and vertical walls with a square.
+  const std::vector<Vec2> sq{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  expect_locus({{0, 0}, {10, 0}}, sq, "horizontal wall");
+  expect_locus({{0, 10}, {0, 0}}, sq, "vertical wall");
+  expect_locus({{10, 0}, {0, 0}}, sq, "reversed wall");
+}
+
+TEST(Locus, DegenerateInputs) {
+  // Parallel edges everywhere: square with square, hexagon with its mirror.
+  const std::vector<Vec2> sq{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const std::vector<Vec2> sq_c{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  expect_locus(sq, sq_c, "square+square");
+  const Shape hex = make_regular(6);
+  expect_locus(hex.v, hex.v, "hex+hex");
+  // A triangle with a 64-gon, and one polygon 1000 times the other.
+  const Shape tri = make_regular(3), g64 = make_regular(64);
+  expect_locus(tri.v, g64.v, "tri+64");
+  expect_locus(g64.v, tri.v, "64+tri");
+  std::vector<Vec2> big;
+  transform_shape(make_regular(7), 0.3, 1000, 1000, big);
+  expect_locus(convex_hull_exact(big), tri.v, "1000x");
+  expect_locus(tri.v, convex_hull_exact(big), "1/1000x");
+}
+
+TEST(Locus, AllKernelsAgreeOnIntegerInputs) {
+  // With small integer coordinates every sum is exact in double, so the fast and
+  // filtered kernels must produce the exact vertex list, in the same order.
+  Rng rng(13);
+  for (int i = 0; i < 100; ++i) {
+    auto ipoly = [&](int k) {
+      std::vector<Vec2> pts;
+      for (int j = 0; j < k; ++j) pts.push_back({double(rng.below(41)) - 20, double(rng.below(41)) - 20});
+      return convex_hull_exact(pts);
+    };
+    const auto a = ipoly(12), b = ipoly(9);
+    if (a.size() < 3 || b.size() < 3) continue;
+    std::vector<EK::Point_2> e;
+    std::vector<Fast_kernel::Point_2> f;
+    std::vector<Filtered_kernel::Point_2> g;
+    const Poly_view va{a.data(), (int)a.size()}, vb{b.data(), (int)b.size()};
+    minkowski_locus<EK>(va, vb, e);
+    minkowski_locus<Fast_kernel>(va, vb, f);
+    minkowski_locus<Filtered_kernel>(va, vb, g);
+    ASSERT_EQ(e.size(), f.size());
+    ASSERT_EQ(e.size(), g.size());
+    for (std::size_t j = 0; j < e.size(); ++j) {
+      EXPECT_EQ(CGAL::to_double(e[j].x()), f[j].x());
+      EXPECT_EQ(CGAL::to_double(e[j].y()), g[j].y());
+    }
+    EXPECT_TRUE(same_region(e, oracle_sum(a, b)));
+  }
+}
+
+TEST(Locus, WrongLocusIsCaughtByTheOracle) {
+  // The oracle comparison must be able to fail: shift one vertex of a correct locus.
+  const Shape hex = make_regular(6);
+  std::vector<EK::Point_2> out;
+  minkowski_locus<EK>(hex.view(), hex.view(), out);
+  out[3] = EK::Point_2(out[3].x() * 1.001, out[3].y() * 1.001);
+  EXPECT_FALSE(same_region(out, oracle_sum(hex.v, hex.v)));
+}

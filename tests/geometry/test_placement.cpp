@@ -1,0 +1,159 @@
+// Placement (Alg. 3) for the three cases of Fig. 4, with the exact contact states as
+// the oracle: the new particle touches both elements exactly (exact mode) or within
+// 1e-12 of its size (fast mode), overlaps neither, and sits on the right-hand side.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "afpack/core/shape.h"
+#include "afpack/geometry/contact.h"
+#include "afpack/geometry/hull.h"
+#include "afpack/geometry/kernels.h"
+#include "afpack/geometry/placement.h"
+#include "gjk_oracle.h"
+
+using namespace afpack;
+using EK = Exact_kernel;
+
+namespace {
+
+std::vector<Vec2> instance(const Shape& s, double size, double angle, Vec2 at) {
+  std::vector<Vec2> v;
+  transform_shape(s, angle, size, size, v);
+  for (Vec2& p : v) p = p + at;
+  return v;
+}
+Poly_view pv(const std::vector<Vec2>& v) { return {v.data(), static_cast<int>(v.size())}; }
+
+// Exact translate of the offsets by an exact point.
+std::vector<EK::Point_2> translate(const std::vector<Vec2>& off, const EK::Point_2& c) {
+  std::vector<EK::Point_2> r;
+  for (const Vec2& o : off) r.emplace_back(c.x() + o.x, c.y() + o.y);
+  return r;
+}
+std::vector<EK::Point_2> exact_pts(const std::vector<Vec2>& v) {
+  std::vector<EK::Point_2> r;
+  for (const Vec2& q : v) r.emplace_back(q.x, q.y);
+  return r;
+}
+
+Contact_state exact_state(const std::vector<EK::Point_2>& a, const std::vector<Vec2>& b) {
+  const auto pb = exact_pts(b);
+  return polygon_contact<EK>(a.data(), (int)a.size(), pb.data(), (int)pb.size());
+}
+
+}  // namespace
+
+TEST(Placement, TwoPolygonsExactTouchOnTheRightSide) {  // Fig. 4A
+  Rng rng(21);
+  int placed = 0;
+  for (int i = 0; i < 200; ++i) {
+    const auto pd = instance(make_random_convex(3 + (int)rng.below(8), rng), 1.0, 6.28 * rng.uniform01(), {0, 0});
+    const Vec2 ce{1.2 + rng.uniform01(), 2 * rng.uniform01() - 1};
+    const auto pe = instance(make_random_convex(3 + (int)rng.below(8), rng), 0.8 + 0.4 * rng.uniform01(), 6.28 * rng.uniform01(), ce);
+    const auto pn = instance(make_random_convex(3 + (int)rng.below(8), rng), 0.5 + rng.uniform01(), 6.28 * rng.uniform01(), {0, 0});
+    const auto hd = convex_hull_exact(pd), he = convex_hull_exact(pe), hn = convex_hull_exact(pn);
+    if (polygon_contact<EK>(pv(hd), pv(he)) == Contact_state::overlap) continue;
+    Placement_scratch<EK> scratch;
+    const auto c = place<EK>(Element::polygon(pv(hd), {0, 0}), Element::polygon(pv(he), ce), pv(hn), scratch);
+    if (!c) continue;
+    ++placed;
+    const auto n = translate(hn, *c);
+    EXPECT_EQ(exact_state(n, hd), Contact_state::touch);
+    EXPECT_EQ(exact_state(n, he), Contact_state::touch);
+    EXPECT_EQ(CGAL::orientation(EK::Point_2(0, 0), EK::Point_2(ce.x, ce.y), *c), CGAL::RIGHT_TURN);
+
+    // Fast mode: the rounded particle is within 1e-12 of size of touching both.
+    Placement_scratch<Fast_kernel> fs;
+    const auto cf = place<Fast_kernel>(Element::polygon(pv(hd), {0, 0}), Element::polygon(pv(he), ce), pv(hn), fs);
+    ASSERT_TRUE(cf.has_value());
+    oracle::Pair p1{{}, hd, ""}, p2{{}, he, ""};
+    for (const Vec2& o : hn) p1.a.push_back({cf->x() + o.x, cf->y() + o.y});
+    p2.a = p1.a;
+    const double size = circumradius(pv(hn));
+    EXPECT_LE(std::fabs(oracle::exact_truth(p1).signed_gap), 1e-12 * size);
+    EXPECT_LE(std::fabs(oracle::exact_truth(p2).signed_gap), 1e-12 * size);
+  }
+  EXPECT_GT(placed, 100);
+}
+
+TEST(Placement, PolygonAndWall) {  // Fig. 4B
+  const Vec2 wall[2] = {{-5, 0}, {5, 0}};  // domain above (on the left of the wall's direction)
+  Rng rng(22);
+  for (int i = 0; i < 100; ++i) {
+    const Vec2 cd{0, 1.0 + rng.uniform01()};
+    const auto pd = convex_hull_exact(instance(make_regular(6), 1.0, 6.28 * rng.uniform01(), cd));
+    const auto pn = convex_hull_exact(instance(make_regular(5), 0.7 + 0.5 * rng.uniform01(), 6.28 * rng.uniform01(), {0, 0}));
+    Placement_scratch<EK> s;
+    const auto c = place<EK>(Element::polygon(pv(pd), cd), Element::segment(wall), pv(pn), s);
+    ASSERT_TRUE(c.has_value());
+    const auto n = translate(pn, *c);
+    EXPECT_EQ(exact_state(n, pd), Contact_state::touch);
+    EXPECT_EQ(wall_contact<EK>(n.data(), (int)n.size(), wall[0], wall[1]), Wall_state::touch);
+    // Right of cd -> (cd.x, 0), which points down: the right side is -x.
+    EXPECT_LT(CGAL::to_double(c->x()), cd.x);
+    // Swapping the order swaps the side.
+    const auto c2 = place<EK>(Element::segment(wall), Element::polygon(pv(pd), cd), pv(pn), s);
+    ASSERT_TRUE(c2.has_value());
+    EXPECT_GT(CGAL::to_double(c2->x()), cd.x);
+  }
+}
+
+TEST(Placement, TwoWallsCorner) {  // Fig. 4C: the first particle of the open form
+  const Vec2 bottom[2] = {{0, 0}, {10, 0}}, left[2] = {{0, 10}, {0, 0}};
+  const Shape sq = make_regular(4);
+  for (double ang : {0.0, 0.3, 0.7854, 1.2}) {
+    const auto pn = convex_hull_exact(instance(sq, 1.0, ang, {0, 0}));
+    Placement_scratch<EK> s;
+    const auto c = place<EK>(Element::segment(bottom), Element::segment(left), pv(pn), s);
+    ASSERT_TRUE(c.has_value());
+    const auto n = translate(pn, *c);
+    EXPECT_EQ(wall_contact<EK>(n.data(), 4, bottom[0], bottom[1]), Wall_state::touch);
+    EXPECT_EQ(wall_contact<EK>(n.data(), 4, left[0], left[1]), Wall_state::touch);
+    EXPECT_GT(CGAL::to_double(c->x()), 0);
+    EXPECT_GT(CGAL::to_double(c->y()), 0);
+  }
+}
+
+TEST(Placement, TangentLociGiveTheirSinglePoint) {
+  // Diamond locus of radius 2 around the origin meets the octagonal locus of the square
+  // [3,5]x[0,2] only at its vertex (2,0), which lies right of (0,0) -> (4,1).
+  const std::vector<Vec2> diamond{{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+  const std::vector<Vec2> sq{{3, 0}, {5, 0}, {5, 2}, {3, 2}};
+  Placement_scratch<EK> s;
+  const auto c = place<EK>(Element::polygon(pv(diamond), {0, 0}), Element::polygon(pv(sq), {4, 1}), pv(diamond), s);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(*c, EK::Point_2(2, 0));
+  Placement_scratch<Fast_kernel> f;
+  const auto cf = place<Fast_kernel>(Element::polygon(pv(diamond), {0, 0}), Element::polygon(pv(sq), {4, 1}), pv(diamond), f);
+  ASSERT_TRUE(cf.has_value());
+  EXPECT_EQ(cf->x(), 2.0);
+  EXPECT_EQ(cf->y(), 0.0);
+}
+
+TEST(Placement, CollinearOverlapPicksTheDocumentedEndpoint) {
+  // Square loci [-2,2]^2 and [2,6]x[-2,2] share the edge x = 2; the solutions are that
+  // whole segment. Right of (0,0) -> (4,0) is y < 0, so the rule picks (2,-2).
+  const std::vector<Vec2> sq{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const std::vector<Vec2> sq4{{3, -1}, {5, -1}, {5, 1}, {3, 1}};
+  Placement_scratch<EK> s;
+  const auto c = place<EK>(Element::polygon(pv(sq), {0, 0}), Element::polygon(pv(sq4), {4, 0}), pv(sq), s);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(*c, EK::Point_2(2, -2));
+  // Reversed front direction: the other endpoint.
+  const auto c2 = place<EK>(Element::polygon(pv(sq4), {4, 0}), Element::polygon(pv(sq), {0, 0}), pv(sq), s);
+  ASSERT_TRUE(c2.has_value());
+  EXPECT_EQ(*c2, EK::Point_2(2, 2));
+}
+
+TEST(Placement, NoIntersectionMeansNoPlacement) {
+  const std::vector<Vec2> sq{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+  const std::vector<Vec2> far{{99, -1}, {101, -1}, {101, 1}, {99, 1}};
+  Placement_scratch<EK> s;
+  EXPECT_FALSE(place<EK>(Element::polygon(pv(sq), {0, 0}), Element::polygon(pv(far), {100, 0}), pv(sq), s));
+  Placement_scratch<Filtered_kernel> f;
+  EXPECT_FALSE(place<Filtered_kernel>(Element::polygon(pv(sq), {0, 0}), Element::polygon(pv(far), {100, 0}), pv(sq), f));
+  // Parallel walls farther apart than the particle: no point touches both.
+  const Vec2 w1[2] = {{0, 0}, {10, 0}}, w2[2] = {{10, 5}, {0, 5}};
+  EXPECT_FALSE(place<EK>(Element::segment(w1), Element::segment(w2), pv(sq), s));
+}
