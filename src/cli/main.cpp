@@ -1,20 +1,171 @@
-// afpack command-line entry point.
+// afpack command-line entry point: `pack` and `verify`. Exit codes: 0 success (and,
+// for verify, certified), 1 violations found, 2 bad input.
+#include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "afpack/core/error.h"
+#include "afpack/io/outputs.h"
+#include "afpack/io/wkt.h"
+#include "afpack/scene/scene.h"
+#include "afpack/stats/boundary_gap.h"
+#include "afpack/verify/verify.h"
+
+using namespace afpack;
 
 namespace {
+
 const char* usage =
-    "afpack - dense packings of convex polygons (Xia et al. 2023 advancing front)\n"
+    "afpack - dense, certified packings of convex polygons (Xia et al. 2023 advancing front)\n"
     "\n"
     "usage:\n"
-    "  afpack --help\n";
+    "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
+    "      Packs the scene and writes DIR/particles.wkt, particles.csv, domain.wkt, report.json and\n"
+    "      packing.svg atomically; prints the report. Exit 0, or 1 if the exact verifier finds a\n"
+    "      violation in the written packing, 2 on bad input.\n"
+    "  afpack verify --domain D.wkt --particles P.wkt\n"
+    "      Exact check of a packing file as written: all particles convex, inside the closed domain,\n"
+    "      no overlapping interiors. Prints JSON; exit 0 if certified, 1 on violations, 2 on bad input.\n"
+    "  afpack --help | --version\n";
+
+struct Args {
+  std::vector<std::string> pos;
+  std::vector<std::pair<std::string, std::string>> opt;
+  const std::string* get(const std::string& k) const {
+    for (const auto& o : opt)
+      if (o.first == k) return &o.second;
+    return nullptr;
+  }
+};
+
+Args parse_args(int argc, char** argv, int from, const std::vector<std::string>& known) {
+  Args a;
+  for (int i = from; i < argc; ++i) {
+    std::string s = argv[i];
+    if (s.rfind("--", 0) == 0) {
+      bool ok = false;
+      for (const auto& k : known) ok = ok || k == s;
+      if (!ok) throw Input_error("unknown option '" + s + "' (see afpack --help)");
+      if (i + 1 >= argc) throw Input_error("option " + s + " needs a value");
+      a.opt.push_back({s, argv[++i]});
+    } else {
+      a.pos.push_back(s);
+    }
+  }
+  return a;
 }
 
-int main(int argc, char** argv) {
-  if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
-    std::cout << usage;
-    return 0;
+long parse_long(const std::string& s, const std::string& what, long lo, long hi) {
+  char* e = nullptr;
+  const long v = std::strtol(s.c_str(), &e, 10);
+  if (s.empty() || *e || v < lo || v > hi)
+    throw Input_error(what + ": '" + s + "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return v;
+}
+
+int cmd_pack(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles"});
+  if (a.pos.size() != 1) throw Input_error("pack: expected one scene file (see afpack --help)");
+  const std::string* out = a.get("--out");
+  if (!out) throw Input_error("pack: --out DIR is required");
+  Scene sc = load_scene(a.pos[0]);
+  if (const auto* s = a.get("--seed")) sc.params.seed = static_cast<std::uint64_t>(parse_long(*s, "--seed", 0, 9007199254740991L));
+  if (const auto* k = a.get("--kernel")) sc.params.kernel = parse_kernel_mode(*k, "--kernel");
+  if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
+
+  Staged_output stage(*out);  // fails early if DIR cannot be created
+  const Packing pk = pack(sc.domain, sc.params);
+  const std::string wkt = particles_wkt(pk.particles);
+  const std::string dom_wkt = to_wkt(sc.domain) + "\n";
+  // Certify what was written: parse both files back and run the exact verifier.
+  Domain dom_back = parse_wkt_domain(dom_wkt, "domain.wkt");
+  dom_back.validate("domain.wkt");
+  const Verify_report vr = verify_packing(dom_back, parse_wkt_particles(wkt, "particles.wkt"));
+  const Boundary_gap bg = boundary_gap(sc.domain, pk.particles);
+
+  double parea = 0;
+  for (std::size_t i = 0; i < pk.particles.count(); ++i) {
+    const Poly_view v = pk.particles.poly(i);
+    double a2 = 0;
+    for (int k = 0; k < v.n; ++k) a2 += cross(v[k] - v[0], v[(k + 1) % v.n] - v[0]);
+    parea += 0.5 * a2;
   }
-  std::cerr << "afpack: unknown command '" << argv[1] << "' (see afpack --help)\n";
-  return 2;
+  std::vector<std::string> names;
+  for (const auto& s : sc.params.particles.shapes) names.push_back(s.name);
+
+  nlohmann::ordered_json r;
+  r["scene"] = sc.path;
+  r["particles"] = pk.particles.count();
+  r["density"] = parea / sc.domain.area();
+  r["domain_area"] = sc.domain.area();
+  r["particle_area"] = parea;
+  r["method"] = sc.params.method;
+  r["kernel"] = to_string(sc.params.kernel);
+  r["seed"] = sc.params.seed;
+  r["overlapping_pairs"] = vr.overlapping_pairs;
+  r["outside"] = vr.outside;
+  r["nonconvex"] = vr.nonconvex;
+  r["certified"] = vr.certified();
+  r["touching_pairs"] = vr.touching_pairs;
+  r["boundary_gap"] = {{"mean", bg.mean}, {"max", bg.max}, {"samples", bg.samples},
+                       {"fitted_touching_fraction", bg.touching_fraction},
+                       {"unit", "mean particle size (circumscribed radius)"}};
+  const Pack_stats& st = pk.stats;
+  r["stats"] = {{"attempts", st.attempts},           {"no_placement", st.no_placement},
+                {"boundary_fits", st.boundary_fits}, {"boundary_rejects", st.boundary_rejects},
+                {"wall_placements", st.wall_placements},
+                {"front_updates", st.front_updates}, {"dead_segments", st.dead_segments},
+                {"rounding_repairs", st.rounding_repairs}, {"exact_handoffs", st.exact_handoffs},
+                {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap}};
+  r["time_s"] = st.time_s;
+  r["verify_time_s"] = vr.time_s;
+  const std::string report = r.dump(2) + "\n";
+
+  stage.add("particles.wkt", wkt);
+  stage.add("domain.wkt", dom_wkt);
+  stage.add("particles.csv", particles_csv(pk.particles, names));
+  const std::string svg = packing_svg(sc.domain, pk.particles);
+  if (!svg.empty()) stage.add("packing.svg", svg);
+  stage.add("report.json", report);
+  stage.commit();
+  std::cout << report;
+  return vr.certified() ? 0 : 1;
+}
+
+int cmd_verify(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {"--domain", "--particles"});
+  const std::string *d = a.get("--domain"), *p = a.get("--particles");
+  if (!d || !p || !a.pos.empty()) throw Input_error("verify: expected --domain D.wkt --particles P.wkt");
+  Domain dom = parse_wkt_domain(read_file(*d), *d);
+  dom.validate(*d);
+  const Verify_report r = verify_packing(dom, parse_wkt_particles(read_file(*p), *p));
+  std::cout << r.to_json() << "\n";
+  return r.certified() ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
+      std::cout << usage;
+      return 0;
+    }
+    if (!std::strcmp(argv[1], "--version")) {
+      std::cout << "afpack 0.1.0\n";
+      return 0;
+    }
+    if (!std::strcmp(argv[1], "pack")) return cmd_pack(argc, argv);
+    if (!std::strcmp(argv[1], "verify")) return cmd_verify(argc, argv);
+    throw Input_error(std::string("unknown command '") + argv[1] + "' (see afpack --help)");
+  } catch (const Input_error& e) {
+    std::cerr << "afpack: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "afpack: internal error: " << e.what() << "\n";
+    return 3;
+  }
 }

@@ -96,4 +96,25 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
   return best;
 }
 
+template <class K>
+std::optional<typename K::Point_2> place_along_ray(const Element& d, Poly_view shape, Vec2 origin, Vec2 dir,
+                                                   Placement_scratch<K>& scratch) {
+  using P = typename K::Point_2;
+  minkowski_locus<K>(d.poly, shape, scratch.locus_d);
+  scratch.locus_e.clear();
+  scratch.locus_e.push_back(P(origin.x, origin.y));
+  scratch.locus_e.push_back(P(origin.x + dir.x, origin.y + dir.y));
+  detail::boundary_intersections<K>(scratch.locus_d, scratch.locus_e, scratch.candidates);
+  std::optional<P> best;
+  double best_t = 0;
+  for (const P& c : scratch.candidates) {
+    const double t = (CGAL::to_double(c.x()) - origin.x) * dir.x + (CGAL::to_double(c.y()) - origin.y) * dir.y;
+    if (!best || t > best_t) {
+      best = c;
+      best_t = t;
+    }
+  }
+  return best;
+}
+
 }  // namespace afpack

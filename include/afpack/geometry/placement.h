@@ -38,4 +38,10 @@ template <class K>
 std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
                                          Placement_scratch<K>& scratch);
 
+/// The point c on the segment origin -> origin + dir farthest along it such that the
+/// particle at c touches d (the first-front construction of Fig. 7A: P2 beside P1).
+template <class K>
+std::optional<typename K::Point_2> place_along_ray(const Element& d, Poly_view shape, Vec2 origin, Vec2 dir,
+                                                   Placement_scratch<K>& scratch);
+
 }  // namespace afpack

@@ -1,0 +1,28 @@
+// Every tolerance of the packer, with its unit and why it has this value.
+#pragma once
+
+namespace afpack::tol {
+
+/// Alg. 4 tau_1, relative to the particle size: a boundary fit stops once the gap to
+/// the boundary line is in [0, fit_gap * size]. Never negative: the fitted particle is
+/// on the non-overlapping side, so exact certification does not undo the fit.
+constexpr double fit_gap = 1e-11;
+/// Alg. 4 tau_2, relative to lambda: bisection stops when b - a < fit_lambda * lambda.
+constexpr double fit_lambda = 1e-14;
+/// Alg. 4: bisection steps cap (log2(1/fit_lambda) ~ 47 suffice; this bounds the loop).
+constexpr int fit_max_steps = 80;
+/// Fig. 10B: re-fits against further boundary lines after the first (corners).
+constexpr int fit_max_lines = 4;
+/// Rounding repair: nudges of 4 ulp * 2^k of the coordinates' magnitude, k < this.
+constexpr int repair_max_steps = 24;
+/// Front window (nodes each way) searched for an overlapped particle to apply the
+/// Feng-Han-Owen front update (Fig. 9). Overlaps farther away close the segment.
+constexpr int front_window = 64;
+/// A candidate that closes this many segments in a row is replaced by a fresh draw, so
+/// one unplaceable particle cannot close the whole front.
+constexpr int candidate_max_failures = 8;
+/// Broad phase (Fig. 13): discs are compared with this relative margin so that the
+/// rounding of radii and centres can never discard a touching pair.
+constexpr double broad_margin = 1e-9;
+
+}  // namespace afpack::tol

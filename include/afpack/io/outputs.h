@@ -1,0 +1,34 @@
+// Output files of `afpack pack`, written atomically: every file goes to a staging
+// directory first; the complete directory then replaces DIR by rename. A failed run
+// leaves DIR as it was.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "afpack/domain/domain.h"
+#include "afpack/packing/packing.h"
+
+namespace afpack {
+
+class Staged_output {
+ public:
+  explicit Staged_output(std::string dir);
+  ~Staged_output();  ///< removes the staging directory unless committed
+  void add(const std::string& name, const std::string& content);
+  void commit();
+
+ private:
+  std::string m_dir, m_stage;
+  bool m_done = false;
+};
+
+/// Writes `content` to `path` via a temporary file in the same directory and rename.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+std::string particles_wkt(const Particle_set& ps);
+std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& shape_names);
+/// SVG of the domain and particles, y up; empty string if there are more than max_particles.
+std::string packing_svg(const Domain& d, const Particle_set& ps, std::size_t max_particles = 300000);
+
+}  // namespace afpack

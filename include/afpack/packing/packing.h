@@ -1,0 +1,75 @@
+// The packer's public interface: parameters in, particles and statistics out. No CGAL
+// here; pack() dispatches once on the kernel mode into explicitly instantiated code.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "afpack/domain/domain.h"
+#include "afpack/geometry/kernel_mode.h"
+#include "afpack/packing/particle_source.h"
+
+namespace afpack {
+
+struct Pack_params {
+  Particle_params particles;
+  Kernel_mode kernel = Kernel_mode::filtered;
+  std::string method = "closed";
+  std::uint64_t seed = 1;
+  long max_particles = 1000000;
+  /// Initial front (Xia §3.2): "auto" = conform to hole `ib_hole` if the domain has
+  /// holes, else three particles at the inner centre; "center"; "seed" (at seed_point);
+  /// "hole" (conform to hole ib_hole of polygon ib_region).
+  std::string initial_front = "auto";
+  Vec2 seed_point;
+  int ib_region = 0, ib_hole = 0;
+  /// Alg. 4 bounds on the size near the boundary (§3.5.2); <= 0 means the size
+  /// distribution's min / max.
+  double lambda_l = 0, lambda_u = 0;
+  /// Alg. 4, branch d1 > 0: grow a particle near the boundary up to lambda_u so that it
+  /// touches the boundary (as the paper). Off: only shrink overlapping particles.
+  bool grow_to_boundary = true;
+};
+
+/// Placed particles, stored flat (no per-particle allocation).
+struct Particle_set {
+  std::vector<Vec2> verts;        ///< all vertices, particle after particle
+  std::vector<std::uint32_t> first;  ///< first vertex of particle i; size n+1
+  std::vector<Vec2> center;       ///< reference point (area centroid of the reference shape)
+  std::vector<double> size, angle_deg;
+  std::vector<std::uint16_t> shape;
+  std::vector<std::uint8_t> fitted;  ///< 1 if fitted (Alg. 4) or placed (Fig. 4B) against a boundary line
+  std::vector<float> radius;      ///< circumscribed radius (broad phase, Fig. 13)
+
+  std::size_t count() const { return center.size(); }
+  Poly_view poly(std::size_t i) const {
+    return {verts.data() + first[i], static_cast<int>(first[i + 1] - first[i])};
+  }
+  void add(Poly_view p, Vec2 c, double size, double angle, int shape, bool fitted, double radius);
+};
+
+struct Pack_stats {
+  long attempts = 0;            ///< placements tried (Alg. 3 calls on front segments)
+  long no_placement = 0;        ///< loci did not meet on the admissible side
+  long boundary_fits = 0;       ///< Alg. 4 runs
+  long boundary_rejects = 0;    ///< rejected near the boundary (even lambda_l overlaps)
+  long wall_placements = 0;     ///< placed against a front particle and a boundary line instead
+  long front_updates = 0;       ///< Fig. 9 cases B-D
+  long dead_segments = 0;       ///< segments closed without a particle
+  long rounding_repairs = 0;    ///< rounded particles nudged off a touching neighbour
+  long exact_handoffs = 0;      ///< decisions handed to an exact predicate
+  long resampled = 0;           ///< candidates dropped after failing on 8 segments in a row
+  bool iteration_cap = false;   ///< safety cap hit (should never happen)
+  double time_s = 0;
+};
+
+struct Packing {
+  Particle_set particles;
+  Pack_stats stats;
+};
+
+/// Throws Input_error for parameters the domain cannot satisfy (e.g. an IB hole index
+/// that does not exist).
+Packing pack(const Domain& domain, const Pack_params& params);
+
+}  // namespace afpack

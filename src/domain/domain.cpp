@@ -1,0 +1,173 @@
+#include "afpack/domain/domain.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "afpack/core/error.h"
+
+namespace afpack {
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_2;
+P pt(Vec2 v) { return P(v.x, v.y); }
+
+std::string ring_name(std::size_t region, std::size_t ring) {
+  std::string s = "polygon " + std::to_string(region + 1);
+  return ring == 0 ? s + " outer ring" : s + " hole " + std::to_string(ring);
+}
+
+// Removes repeated and collinear (including spike) vertices until none remain.
+void clean_ring(Ring& r) {
+  bool changed = true;
+  while (changed && r.size() >= 3) {
+    changed = false;
+    for (std::size_t i = 0; i < r.size() && r.size() >= 3; ++i) {
+      const std::size_t n = r.size();
+      const Vec2 a = r[(i + n - 1) % n], b = r[i], c = r[(i + 1) % n];
+      if (b == c || CGAL::orientation(pt(a), pt(b), pt(c)) == CGAL::COLLINEAR) {
+        r.erase(r.begin() + static_cast<long>(i));
+        changed = true;
+      }
+    }
+  }
+}
+
+bool proper_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
+  const auto o1 = CGAL::orientation(pt(a), pt(b), pt(c)), o2 = CGAL::orientation(pt(a), pt(b), pt(d));
+  const auto o3 = CGAL::orientation(pt(c), pt(d), pt(a)), o4 = CGAL::orientation(pt(c), pt(d), pt(b));
+  if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR)
+    return o1 != o2 && o3 != o4;
+  // Collinear overlap of positive length is a crossing too (rings share an edge piece).
+  if (o1 == CGAL::COLLINEAR && o2 == CGAL::COLLINEAR) {
+    auto on = [](Vec2 p, Vec2 q, Vec2 r) {  // r strictly inside segment pq (collinear)
+      return CGAL::collinear_are_strictly_ordered_along_line(pt(p), pt(r), pt(q));
+    };
+    return on(a, b, c) || on(a, b, d) || on(c, d, a) || on(c, d, b) || (a == c && b == d) || (a == d && b == c);
+  }
+  return false;
+}
+
+CGAL::Bounded_side side_of(const Ring& r, Vec2 p) {
+  std::vector<P> pts;
+  pts.reserve(r.size());
+  for (Vec2 v : r) pts.push_back(pt(v));
+  return CGAL::bounded_side_2(pts.begin(), pts.end(), pt(p), K());
+}
+
+// Rings a and b must not cross; b's vertices off a's boundary must be on the given side.
+void check_pair(const Ring& a, const Ring& b, const std::string& an, const std::string& bn, const std::string& src,
+                CGAL::Bounded_side want_b_in_a, const char* rel) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j)
+      if (proper_cross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()]))
+        throw Input_error(src + ": " + bn + " crosses " + an + " (edge from vertex " + std::to_string(j + 1) +
+                          " crosses edge from vertex " + std::to_string(i + 1) + ")");
+  for (std::size_t j = 0; j < b.size(); ++j) {
+    const auto s = side_of(a, b[j]);
+    if (s == CGAL::ON_BOUNDARY) continue;
+    if (s != want_b_in_a)
+      throw Input_error(src + ": " + bn + " vertex " + std::to_string(j + 1) + " lies " + rel + " " + an);
+    return;  // one off-boundary vertex decides: the rings do not cross
+  }
+}
+
+}  // namespace
+
+void Domain::validate(const std::string& src) {
+  if (regions.empty()) throw Input_error(src + ": domain has no polygon");
+  for (std::size_t g = 0; g < regions.size(); ++g) {
+    Region& reg = regions[g];
+    for (std::size_t k = 0; k <= reg.holes.size(); ++k) {
+      Ring& r = k == 0 ? reg.outer : reg.holes[k - 1];
+      const std::string name = ring_name(g, k);
+      for (std::size_t i = 0; i < r.size(); ++i)
+        if (!std::isfinite(r[i].x) || !std::isfinite(r[i].y))
+          throw Input_error(src + ": " + name + " vertex " + std::to_string(i + 1) + " is not a finite number");
+      clean_ring(r);
+      if (r.size() < 3) throw Input_error(src + ": " + name + " has zero area (fewer than 3 distinct non-collinear vertices)");
+      std::vector<P> pts;
+      for (Vec2 v : r) pts.push_back(pt(v));
+      if (!CGAL::is_simple_2(pts.begin(), pts.end(), K())) {
+        // Name a vertex: the first edge that crosses a non-adjacent edge.
+        std::size_t bad = 0;
+        for (std::size_t i = 0; i < r.size() && !bad; ++i)
+          for (std::size_t j = i + 2; j < r.size(); ++j) {
+            if (i == 0 && j + 1 == r.size()) continue;
+            if (proper_cross(r[i], r[(i + 1) % r.size()], r[j], r[(j + 1) % r.size()])) { bad = i + 1; break; }
+          }
+        throw Input_error(src + ": " + name + " is self-intersecting" +
+                          (bad ? " (edge from vertex " + std::to_string(bad) + ")" : std::string(" (touches itself)")));
+      }
+      const auto o = CGAL::orientation_2(pts.begin(), pts.end(), K());
+      if ((k == 0) != (o == CGAL::COUNTERCLOCKWISE)) std::reverse(r.begin(), r.end());
+    }
+    for (std::size_t k = 0; k < reg.holes.size(); ++k) {
+      check_pair(reg.outer, reg.holes[k], ring_name(g, 0), ring_name(g, k + 1), src, CGAL::ON_BOUNDED_SIDE, "outside");
+      for (std::size_t l = 0; l < k; ++l)
+        check_pair(reg.holes[l], reg.holes[k], ring_name(g, l + 1), ring_name(g, k + 1), src, CGAL::ON_UNBOUNDED_SIDE,
+                   "inside");
+    }
+  }
+  for (std::size_t g = 0; g < regions.size(); ++g)
+    for (std::size_t h = 0; h < g; ++h)
+      check_pair(regions[h].outer, regions[g].outer, ring_name(h, 0), ring_name(g, 0), src, CGAL::ON_UNBOUNDED_SIDE,
+                 "inside");
+  if (!(area() > 0)) throw Input_error(src + ": domain has zero area");
+}
+
+std::vector<Boundary_segment> Domain::segments() const {
+  std::vector<Boundary_segment> s;
+  for (std::size_t g = 0; g < regions.size(); ++g)
+    for (std::size_t k = 0; k <= regions[g].holes.size(); ++k) {
+      const Ring& r = k == 0 ? regions[g].outer : regions[g].holes[k - 1];
+      for (std::size_t i = 0; i < r.size(); ++i)
+        s.push_back({r[i], r[(i + 1) % r.size()], static_cast<int>(g), static_cast<int>(k)});
+    }
+  return s;
+}
+
+double Domain::area() const {
+  auto ring_area = [](const Ring& r) {
+    double a = 0;
+    for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i] - r[0], r[(i + 1) % r.size()] - r[0]);
+    return 0.5 * a;
+  };
+  double a = 0;
+  for (const Region& g : regions) {
+    a += ring_area(g.outer);
+    for (const Ring& h : g.holes) a += ring_area(h);  // CW: negative
+  }
+  return a;
+}
+
+void Domain::bbox(Vec2& lo, Vec2& hi) const {
+  lo = {HUGE_VAL, HUGE_VAL};
+  hi = {-HUGE_VAL, -HUGE_VAL};
+  for (const Region& g : regions)
+    for (Vec2 v : g.outer) {
+      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)};
+      hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+    }
+}
+
+int domain_side(const Domain& d, Vec2 p) {
+  for (const Region& g : d.regions) {
+    const auto s = side_of(g.outer, p);
+    if (s == CGAL::ON_UNBOUNDED_SIDE) continue;
+    if (s == CGAL::ON_BOUNDARY) return 0;
+    for (const Ring& h : g.holes) {
+      const auto sh = side_of(h, p);
+      if (sh == CGAL::ON_BOUNDARY) return 0;
+      if (sh == CGAL::ON_BOUNDED_SIDE) return -1;
+    }
+    return 1;
+  }
+  return -1;
+}
+
+}  // namespace afpack

@@ -1,0 +1,47 @@
+// Overlap and containment decisions for a candidate particle, shared by all forms.
+// A decision that changes the packing is made either by a filter with a proven error
+// bound (double arithmetic, Higham's gamma_n) or by the kernel's predicate; in the
+// filtered and exact modes the latter is exact. Hand-offs to the exact predicate are
+// counted.
+#pragma once
+#include <cfloat>
+#include <cmath>
+
+#include "afpack/core/vec2.h"
+
+namespace afpack::detail {
+
+constexpr double gamma2 = 2 * DBL_EPSILON / (1 - 2 * DBL_EPSILON);
+
+/// Proven separation along the axis u: true only if every point of a projects on u
+/// strictly below every point of b, accounting for the rounding of each dot product
+/// (|fl(v.u) - v.u| <= gamma2 (|v.x u.x| + |v.y u.y|)).
+inline bool separated_along(Poly_view a, Poly_view b, Vec2 u) {
+  double amax = -HUGE_VAL, bmin = HUGE_VAL, m = 0;
+  for (int i = 0; i < a.n; ++i) {
+    amax = std::fmax(amax, dot(a[i], u));
+    m = std::fmax(m, std::fabs(a[i].x * u.x) + std::fabs(a[i].y * u.y));
+  }
+  for (int i = 0; i < b.n; ++i) {
+    bmin = std::fmin(bmin, dot(b[i], u));
+    m = std::fmax(m, std::fabs(b[i].x * u.x) + std::fabs(b[i].y * u.y));
+  }
+  // Each side's extreme carries at most gamma2*m error, and the subtraction one ulp more.
+  return bmin - amax > 2.0 * gamma2 * m * (1 + 2 * DBL_EPSILON) + DBL_MIN;
+}
+
+/// Proven: all vertices of a strictly left of the line s -> e (orientation filter with
+/// the static error bound of Shewchuk's orient2d, 3 eps + 16 eps^2).
+inline bool strictly_left_of_line(Poly_view a, Vec2 s, Vec2 e) {
+  const Vec2 d = e - s;
+  for (int i = 0; i < a.n; ++i) {
+    const Vec2 w = a[i] - s;
+    const double l = d.x * w.y, r = d.y * w.x;
+    const double det = l - r;
+    const double bound = (3 * DBL_EPSILON + 16 * DBL_EPSILON * DBL_EPSILON) * (std::fabs(l) + std::fabs(r));
+    if (!(det > bound)) return false;
+  }
+  return true;
+}
+
+}  // namespace afpack::detail

@@ -1,0 +1,622 @@
+// The closed form of the advancing front (Xia §3, Alg. 6), templated on the kernel.
+// Included only by packing/instantiate_<mode>.cpp.
+//
+// Front: a cyclic doubly linked list of nodes; each node is a particle or the interior
+// boundary P0 (a compound of convex pieces). New particles go on the right of each
+// oriented front segment (d -> e); the filled region is on the left.
+#pragma once
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <chrono>
+#include <cmath>
+#include <vector>
+
+#include "afpack/core/detmath.h"
+#include "afpack/core/error.h"
+#include "afpack/core/tolerances.h"
+#include "afpack/domain/partition.h"
+#include "afpack/geometry/contact.h"
+#include "afpack/geometry/gjk.h"
+#include "afpack/geometry/placement.h"
+#include "afpack/packing/grid.h"
+#include "afpack/packing/packing.h"
+#include "certify.h"
+#include "inner_centre.h"
+
+namespace afpack::detail {
+
+template <class K>
+class Closed_packer {
+ public:
+  Closed_packer(const Domain& dom, const Pack_params& p) : m_dom(dom), m_p(p), m_src(p.particles, p.seed) {}
+
+  Packing run();
+
+ private:
+  using P = typename K::Point_2;
+  static constexpr bool fast = std::is_same<K, CGAL::Simple_cartesian<double>>::value;
+
+  struct Node {
+    int elem;  // >= 0: particle id; -1: the interior boundary P0
+    int next, prev;
+    bool dead;
+  };
+  enum class Fit { ok, reject };
+
+  // ---- elements -------------------------------------------------------------------
+  void pieces(int elem, std::vector<Element>& out) const {
+    out.clear();
+    if (elem >= 0) out.push_back(Element::polygon(m_out.particles.poly(elem), m_out.particles.center[elem]));
+    else
+      for (const Ring& r : m_ib_pieces) out.push_back(Element::polygon({r.data(), (int)r.size()}, m_ib_ref));
+  }
+  Vec2 ref(int elem) const { return elem >= 0 ? m_out.particles.center[elem] : m_ib_ref; }
+
+  // ---- Alg. 3 over compound elements: best admissible point over piece pairs --------
+  bool place_on(int d, int e, const Candidate& cand, Vec2& c) {
+    pieces(d, m_pd);
+    pieces(e, m_pe);
+    ++m_out.stats.attempts;
+    bool found = false;
+    double best = 0;
+    const Vec2 rd = ref(d), dir = ref(e) - rd;
+    for (const Element& a : m_pd)
+      for (const Element& b : m_pe) {
+        const auto pc = place<K>(a, b, cand.view(), m_scratch);
+        if (!pc) continue;
+        const Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+        if ((m_pd.size() > 1 || m_pe.size() > 1) && overlaps_compound_piece(q, cand)) continue;
+        const double score = cross(q - rd, dir);
+        if (!found || score > best) {
+          found = true;
+          best = score;
+          c = q;
+        }
+      }
+    if (!found) ++m_out.stats.no_placement;
+    return found;
+  }
+  // A point touching one convex piece of P0 may lie inside another piece's locus.
+  bool overlaps_compound_piece(Vec2 c, const Candidate& cand) {
+    instance(cand, c, m_tmp);
+    for (const Ring& r : m_ib_pieces)
+      if (polygon_contact<K>(Poly_view{m_tmp.data(), (int)m_tmp.size()}, Poly_view{r.data(), (int)r.size()}) ==
+          Contact_state::overlap)
+        return true;
+    return false;
+  }
+
+  static void instance(const Candidate& cand, Vec2 c, std::vector<Vec2>& v) {
+    v.resize(cand.offsets.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = c + cand.offsets[i];  // Eq. 13
+  }
+
+  // ---- boundary ---------------------------------------------------------------------
+  // Boundary segments whose bbox cells meet the particle's disc, deduplicated.
+  void near_segments(Vec2 c, double r, std::vector<int>& out) {
+    out.clear();
+    m_seg_grid.query(c, r, [&](int s) { out.push_back(s); });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+  // Does the particle cross segment s (interiors meet)? Filter first, then exact.
+  bool crosses(Poly_view v, int s) {
+    const Boundary_segment& b = m_segs[s];
+    if (strictly_left_of_line(v, b.a, b.b)) return false;
+    const Vec2 two[2] = {b.a, b.b};
+    if (separated_along(v, Poly_view{two, 2}, b.b - b.a) || separated_along(Poly_view{two, 2}, v, b.b - b.a) ||
+        separated_along(v, Poly_view{two, 2}, b.a - b.b) || separated_along(Poly_view{two, 2}, v, b.a - b.b))
+      return false;
+    if (!fast) ++m_out.stats.exact_handoffs;
+    return polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap;
+  }
+  // The particle lies in the closed domain: no boundary segment crosses its interior and
+  // its reference point is inside (then its whole interior is, being connected).
+  bool contained(Poly_view v, Vec2 c, double r) {
+    near_segments(c, r, m_segs_near);
+    // No boundary within the circumscribed disc: the particle touches d (inside), so the
+    // whole disc is inside. (The first particle is checked with domain_side directly.)
+    if (m_segs_near.empty()) return true;
+    for (int s : m_segs_near)
+      if (crosses(v, s)) return false;
+    return domain_side(m_dom, c) > 0;
+  }
+  // Eq. 6 signed distance from the particle to the line of segment s, if the particle is
+  // in its active area (Eq. 8-10); +inf otherwise.
+  double line_distance(Poly_view v, int s) const {
+    const Boundary_segment& b = m_segs[s];
+    const Vec2 t = b.b - b.a;
+    const double len = norm(t);
+    const Vec2 n{-t.y / len, t.x / len};  // inner normal: domain on the left
+    double dmin = HUGE_VAL, pmin = HUGE_VAL, pmax = -HUGE_VAL;
+    for (int i = 0; i < v.n; ++i) {
+      dmin = std::min(dmin, dot(v[i] - b.a, n));
+      const double p = dot(v[i] - b.a, t) / len;
+      pmin = std::min(pmin, p);
+      pmax = std::max(pmax, p);
+    }
+    if (pmax < 0 || pmin > len) return HUGE_VAL;
+    return dmin;
+  }
+
+  // Alg. 4: bisection on the size so that the particle touches d, e and segment s.
+  // Returns ok with cand resized and c placed, gap to s in [0, fit_gap * size].
+  Fit fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound) {
+    ++m_out.stats.boundary_fits;
+    auto eval = [&](double lam, Vec2& at, double& dist) {
+      cand.resize(lam);
+      if (!place_on(d, e, cand, at)) return false;
+      instance(cand, at, m_tmp);
+      dist = line_distance({m_tmp.data(), (int)m_tmp.size()}, s);
+      return true;
+    };
+    const double lam_n = cand.size;
+    double d1;
+    Vec2 at = c;
+    instance(cand, c, m_tmp);
+    d1 = line_distance({m_tmp.data(), (int)m_tmp.size()}, s);
+    const double tau1 = tol::fit_gap * cand.size;
+    double a, b;
+    Vec2 ca = c;
+    if (d1 >= 0 && d1 <= tau1) return Fit::ok;
+    if (d1 < 0) {
+      b = lam_n;
+      double d2;
+      if (!eval(lo_bound, at, d2) || d2 < 0) return Fit::reject;  // even lambda_l overlaps
+      a = lo_bound;
+      ca = at;
+      if (d2 <= tol::fit_gap * lo_bound) { c = at; return Fit::ok; }
+    } else {
+      if (!m_p.grow_to_boundary) return Fit::ok;
+      a = lam_n;
+      double d2;
+      if (!eval(hi_bound, at, d2)) { cand.resize(lam_n); return Fit::ok; }
+      if (d2 >= 0) { cand.resize(lam_n); return Fit::ok; }  // lambda_u does not reach: keep lambda_n
+      b = hi_bound;
+    }
+    for (int k = 0; k < tol::fit_max_steps && b - a > tol::fit_lambda * b; ++k) {
+      const double lam = 0.5 * (a + b);
+      double d3;
+      if (!eval(lam, at, d3) || d3 < 0) { b = lam; continue; }
+      a = lam;
+      ca = at;
+      if (d3 <= tol::fit_gap * lam) break;
+    }
+    cand.resize(a);
+    c = ca;
+    return Fit::ok;
+  }
+
+  // Boundary treatment of a placed candidate (Alg. 6 step 4b, Fig. 10, Eq. 17-18):
+  // fit to the most penetrated boundary line, then re-check the others (corners),
+  // each re-fit only shrinking. With grow_to_boundary, a clear particle whose line is
+  // within reach is grown to touch it (Alg. 4, branch d1 > 0).
+  Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted) {
+    fitted = false;
+    const double lo = m_p.lambda_l > 0 ? m_p.lambda_l : m_p.particles.size.min;
+    const double hi = m_p.lambda_u > 0 ? m_p.lambda_u : m_p.particles.size.max;
+    const double reach = cand.radius * (std::max(hi, cand.size) / cand.size);
+    if (norm(c - m_c0) + reach < m_r_eb) return Fit::ok;  // Eq. 18
+    double upper = hi;
+    for (int round = 0; round <= tol::fit_max_lines; ++round) {
+      instance(cand, c, m_tmp);
+      const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+      near_segments(c, reach, m_segs_near);
+      int target = -1;
+      double td = HUGE_VAL;
+      bool crossing = false;
+      for (int s : m_segs_near) {
+        const double dist = line_distance(v, s);
+        if (dist == HUGE_VAL) continue;
+        if (dist < 0 && crosses(v, s)) {
+          if (!crossing || dist < td) { target = s; td = dist; }
+          crossing = true;
+        } else if (!crossing && round == 0 && m_p.grow_to_boundary && dist >= 0 && dist < td) {
+          target = s;
+          td = dist;
+        }
+      }
+      if (target < 0 || (!crossing && round > 0)) return Fit::ok;
+      if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper) == Fit::reject)
+        return Fit::reject;
+      instance(cand, c, m_tmp);
+      const double gap = line_distance({m_tmp.data(), (int)m_tmp.size()}, target);
+      fitted = fitted || (gap >= 0 && gap <= 1e-9 * cand.size);
+      upper = cand.size;
+    }
+    return Fit::reject;  // still crossing after fit_max_lines re-fits
+  }
+
+  // ---- neighbours ---------------------------------------------------------------------
+  // Overlapped particles of the candidate at its vertices v (Fig. 13 broad phase, then
+  // GJK in fast mode, proven filter + exact SAT otherwise). d and e are skipped in fast
+  // mode: they touch by construction and double GJK cannot tell touch from overlap.
+  void overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out) {
+    out.clear();
+    const auto& ps = m_out.particles;
+    m_grid.query(c, r + m_rmax, [&](int j) {
+      const double rr = (r + ps.radius[j]) * (1 + tol::broad_margin);
+      if (norm2(ps.center[j] - c) > rr * rr) return;
+      const Poly_view w = ps.poly(j);
+      if (fast) {
+        if (j == d || j == e) return;
+        if (gjk_distance(v, w).overlap) out.push_back(j);
+        return;
+      }
+      if (separated_along(v, w, ps.center[j] - c) || separated_along(w, v, c - ps.center[j])) return;
+      ++m_out.stats.exact_handoffs;
+      if (polygon_contact<K>(v, w) == Contact_state::overlap) out.push_back(j);
+    });
+  }
+
+  // Rounding may push a particle placed exactly against d and e (and a wall) a few ulps
+  // into them. Nudge it away from all of them (the sum of the unit directions from their
+  // references, a wall's inner normal), 4 ulp * 2^k of the coordinate magnitude, until
+  // none overlaps. d or e == -2: no element.
+  bool repair(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+    Vec2 u = Vec2{0, 0};
+    for (int el : {d, e}) {
+      if (el == -2) continue;
+      const Vec2 w = c - ref(el);
+      const double l = norm(w);
+      if (l > 0) u = u + (1.0 / l) * w;
+    }
+    if (wall >= 0) {
+      const Vec2 t = m_segs[wall].b - m_segs[wall].a;
+      u = u + (1.0 / norm(t)) * Vec2{-t.y, t.x};
+    }
+    const double lu = norm(u);
+    if (!(lu > 0)) return false;
+    u = (1.0 / lu) * u;
+    const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius});
+    for (int k = 0; k < tol::repair_max_steps; ++k) {
+      const double step = std::ldexp(4 * DBL_EPSILON * mag, k);
+      const Vec2 c2 = c + step * u;
+      instance(cand, c2, m_tmp);
+      const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+      bool bad = wall >= 0 && crosses(v, wall);
+      for (int el : {d, e}) {
+        if (el == -2 || bad) continue;
+        pieces(el, m_pd);
+        for (const Element& x : m_pd) {
+          if (!fast) ++m_out.stats.exact_handoffs;
+          if (polygon_contact<K>(v, x.poly) == Contact_state::overlap) bad = true;
+        }
+      }
+      if (!bad) {
+        c = c2;
+        ++m_out.stats.rounding_repairs;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // When the front segment's particle cannot be fitted near the boundary, place it
+  // against one of the two front particles and the nearest boundary line instead
+  // (Fig. 4B), on the front's empty side: this fills the gaps the bisection leaves.
+  bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c) {
+    near_segments(c0, 2 * cand.radius, m_walls);
+    if (m_walls.empty()) return false;
+    instance(cand, c0, m_tmp);
+    std::vector<std::pair<double, int>> order;
+    for (int s : m_walls) order.push_back({line_distance({m_tmp.data(), (int)m_tmp.size()}, s), s});
+    std::sort(order.begin(), order.end());
+    const Vec2 rd = ref(d), re = ref(e);
+    for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
+      const int w = order[k].second;
+      const Vec2 two[2] = {m_segs[w].a, m_segs[w].b};
+      for (int el : {d, e}) {
+        pieces(el, m_pd);
+        for (const Element& x : m_pd)
+          for (int flip = 0; flip < 2; ++flip) {
+            const auto pc = flip ? place<K>(Element::segment(two), x, cand.view(), m_scratch)
+                                 : place<K>(x, Element::segment(two), cand.view(), m_scratch);
+            if (!pc) continue;
+            Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+            if (cross(re - rd, q - rd) >= 0) continue;  // not on the front's empty side
+            if (certify(cand, q, el, -2, w) && m_over.empty()) {
+              c = q;
+              return true;
+            }
+          }
+      }
+    }
+    return false;
+  }
+
+  // Certifies the candidate at c: inside the domain and overlapping no particle. An
+  // overlap with d or e only (or with P0's ring when P0 is d or e) comes from rounding
+  // the exact touching position: it is repaired once by a nudge, then re-certified.
+  // Returns false if the particle is outside; m_over lists overlapped particles.
+  bool certify(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+    for (int pass = 0;; ++pass) {
+      instance(cand, c, m_tmp);
+      const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+      bool outside = false, rounding = false;
+      near_segments(c, cand.radius, m_segs_near);
+      for (int s : m_segs_near)
+        if (crosses(v, s)) {
+          const Boundary_segment& b = m_segs[s];
+          const bool ib = (d == -1 || e == -1) && b.region == m_p.ib_region && b.ring == m_p.ib_hole + 1;
+          (ib || s == wall ? rounding : outside) = true;
+        }
+      if (!m_segs_near.empty() && domain_side(m_dom, c) <= 0) outside = true;
+      if (outside) return false;
+      overlapped(v, c, cand.radius, d, e, m_over);
+      const bool others = std::any_of(m_over.begin(), m_over.end(), [&](int j) { return j != d && j != e; });
+      rounding = rounding || (!m_over.empty() && !others);
+      if (!rounding) return true;
+      if (others) {  // a real overlap: leave the rounding one in m_over for Fig. 9
+        return true;
+      }
+      if (fast || pass > 0 || !repair(cand, c, d, e, wall)) {
+        m_over.clear();
+        return false;  // unrepairable: treat as blocked
+      }
+    }
+  }
+
+  // ---- front --------------------------------------------------------------------------
+  int new_node(int elem) {
+    m_nodes.push_back({elem, -1, -1, false});
+    return static_cast<int>(m_nodes.size()) - 1;
+  }
+  void link(int a, int b) {
+    m_nodes[a].next = b;
+    m_nodes[b].prev = a;
+  }
+  void remove_between(int a, int b) {  // drop nodes strictly between a and b
+    for (int k = m_nodes[a].next; k != b; k = m_nodes[k].next) --m_front_size;
+    link(a, b);
+    m_nodes[a].dead = false;
+  }
+  void accept(const Candidate& cand, Vec2 c, bool fitted) {
+    const int id = static_cast<int>(m_out.particles.count());
+    m_out.particles.add({m_tmp.data(), (int)m_tmp.size()}, c, cand.size, cand.angle_deg, cand.shape, fitted,
+                        cand.radius);
+    m_grid.insert(id, c);
+    m_rmax = std::max(m_rmax, cand.radius);
+  }
+
+  bool start_front();
+  bool place_first(Candidate& cand, Vec2 c);
+
+  const Domain& m_dom;
+  const Pack_params& m_p;
+  Particle_source m_src;
+  Packing m_out;
+  Placement_scratch<K> m_scratch;
+  std::vector<Element> m_pd, m_pe;
+  std::vector<Vec2> m_tmp;
+  std::vector<int> m_segs_near, m_walls, m_over;
+  std::vector<Boundary_segment> m_segs;
+  Segment_grid m_seg_grid;
+  Particle_grid m_grid;
+  double m_rmax = 0;
+  std::vector<Ring> m_ib_pieces;
+  Vec2 m_ib_ref;
+  Vec2 m_c0;          // Eq. 17 centre
+  double m_r_eb = 0;  // Eq. 17 inscribed radius about m_c0
+  std::vector<Node> m_nodes;
+  int m_front_size = 0, m_cursor = -1;
+  const bool m_trace = std::getenv("AFPACK_TRACE") != nullptr;  // front-update log on stderr
+};
+
+template <class K>
+bool Closed_packer<K>::place_first(Candidate& cand, Vec2 c) {
+  instance(cand, c, m_tmp);
+  const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+  if (domain_side(m_dom, c) <= 0 || !contained(v, c, cand.radius)) return false;
+  overlapped(v, c, cand.radius, -2, -2, m_over);
+  if (!m_over.empty()) return false;
+  if (!m_ib_pieces.empty())
+    for (const Ring& r : m_ib_pieces)
+      if (polygon_contact<K>(v, Poly_view{r.data(), (int)r.size()}) == Contact_state::overlap) return false;
+  accept(cand, c, false);
+  return true;
+}
+
+template <class K>
+bool Closed_packer<K>::start_front() {
+  Candidate cand;
+  const std::string& mode = m_p.initial_front;
+  const bool has_holes = [&] {
+    for (const Region& g : m_dom.regions)
+      if (!g.holes.empty()) return true;
+    return false;
+  }();
+  const bool use_ib = mode == "hole" || (mode == "auto" && has_holes);
+  if (use_ib) {  // §3.2.2: P0 -> P1 -> P2 -> P0
+    if (m_p.ib_region < 0 || m_p.ib_region >= (int)m_dom.regions.size() || m_p.ib_hole < 0 ||
+        m_p.ib_hole >= (int)m_dom.regions[m_p.ib_region].holes.size())
+      throw Input_error("initial_front: hole " + std::to_string(m_p.ib_hole) + " of polygon " +
+                        std::to_string(m_p.ib_region) + " does not exist");
+    const Ring& hole = m_dom.regions[m_p.ib_region].holes[m_p.ib_hole];
+    m_ib_pieces = convex_partition(hole);
+    Ring ccw(hole.rbegin(), hole.rend());
+    m_ib_ref = polygon_centroid({ccw.data(), (int)ccw.size()});
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      m_src.next(cand);
+      // P1 on the ray from P0's centroid, downwards first, then turning by 30 degrees.
+      bool ok = false;
+      for (int k = 0; k < 12 && !ok; ++k) {
+        const double th = -detmath::pi / 2 + k * detmath::pi / 6;
+        double s, co;
+        detmath::sincos(th, s, co);
+        Vec2 lo, hi;
+        m_dom.bbox(lo, hi);
+        const double L = 2 * norm(hi - lo) + 4 * cand.radius;
+        bool got = false;
+        Vec2 best;
+        double bt = 0;
+        for (const Ring& r : m_ib_pieces) {
+          const auto pc = place_along_ray<K>(Element::polygon({r.data(), (int)r.size()}, m_ib_ref), cand.view(),
+                                             m_ib_ref, Vec2{L * co, L * s}, m_scratch);
+          if (!pc) continue;
+          const Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+          const double t = dot(q - m_ib_ref, Vec2{co, s});
+          if (!got || t > bt) { got = true; bt = t; best = q; }
+        }
+        if (got && !overlaps_compound_piece(best, cand)) {
+          instance(cand, best, m_tmp);
+          ok = place_first(cand, best);
+          if (!ok && !fast && repair(cand, best, -1, -1)) ok = place_first(cand, best);
+        }
+      }
+      if (ok) break;
+    }
+    if (m_out.particles.count() < 1) return false;
+    const int p0 = new_node(-1), p1 = new_node(0);
+    link(p0, p1);
+    link(p1, p0);
+    m_front_size = 2;
+    m_cursor = p1;  // segment P1 -> P0 places P2 (P0, P1, P2 counter-clockwise)
+    m_c0 = m_ib_ref;
+  } else {  // §3.2.1: three mutually touching particles, P1 -> P2 -> P3 -> P1
+    Vec2 c0 = mode == "seed" ? m_p.seed_point : inner_centre(m_dom);
+    if (mode == "seed" && domain_side(m_dom, c0) <= 0)
+      throw Input_error("initial_front.seed: the seed point is not inside the domain");
+    for (int attempt = 0; attempt < 64 && m_out.particles.count() == 0; ++attempt) {
+      m_src.next(cand);
+      place_first(cand, c0);
+    }
+    if (m_out.particles.count() == 0) return false;
+    for (int attempt = 0; attempt < 64 && m_out.particles.count() == 1; ++attempt) {
+      m_src.next(cand);
+      const Vec2 dir{4 * (m_out.particles.radius[0] + cand.radius), 0};
+      const auto pc = place_along_ray<K>(Element::polygon(m_out.particles.poly(0), m_out.particles.center[0]),
+                                         cand.view(), m_out.particles.center[0], dir, m_scratch);
+      if (!pc) continue;
+      Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+      if (!place_first(cand, q) && !fast && repair(cand, q, 0, 0)) place_first(cand, q);
+    }
+    if (m_out.particles.count() < 2) return false;
+    const int n1 = new_node(0), n2 = new_node(1);
+    link(n1, n2);
+    link(n2, n1);
+    m_front_size = 2;
+    m_cursor = n2;  // segment P2 -> P1 places P3 (P1, P2, P3 counter-clockwise)
+    m_c0 = c0;
+  }
+  // Eq. 17: inscribed radius about c0 = distance to the nearest boundary segment.
+  m_r_eb = HUGE_VAL;
+  for (const Boundary_segment& b : m_segs) {
+    const Vec2 t = b.b - b.a;
+    const double l2 = norm2(t);
+    const double u = l2 > 0 ? std::clamp(dot(m_c0 - b.a, t) / l2, 0.0, 1.0) : 0.0;
+    m_r_eb = std::min(m_r_eb, norm(m_c0 - (b.a + u * t)));
+  }
+  if (!(domain_side(m_dom, m_c0) > 0)) m_r_eb = 0;  // c0 outside (an IB centroid): no shortcut
+  return true;
+}
+
+template <class K>
+Packing Closed_packer<K>::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  m_segs = m_dom.segments();
+  Vec2 lo, hi;
+  m_dom.bbox(lo, hi);
+  const double rmax = m_src.max_radius();
+  std::vector<std::pair<Vec2, Vec2>> sp;
+  for (const auto& s : m_segs) sp.push_back({s.a, s.b});
+  m_seg_grid.init(lo, hi, 2 * rmax, sp);
+  m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
+  m_out.particles.first.push_back(0);
+
+  if (m_p.max_particles > 0 && start_front()) {
+    Candidate cand;
+    m_src.next(cand);
+    int failures = 0, consecutive_dead = 0;
+    const long cap = 64 * m_p.max_particles + 100000;
+    for (long it = 0; (long)m_out.particles.count() < m_p.max_particles; ++it) {
+      if (it > cap) { m_out.stats.iteration_cap = true; break; }
+      if (m_front_size < 2 || consecutive_dead > m_front_size) break;
+      Node& nd = m_nodes[m_cursor];
+      const int d = nd.elem, e_node = nd.next, e = m_nodes[e_node].elem;
+      if (nd.dead) { m_cursor = e_node; ++consecutive_dead; continue; }
+      auto close_segment = [&] {
+        m_nodes[m_cursor].dead = true;
+        ++m_out.stats.dead_segments;
+        m_cursor = e_node;
+        ++consecutive_dead;
+        if (++failures >= tol::candidate_max_failures) {
+          m_src.next(cand);
+          ++m_out.stats.resampled;
+          failures = 0;
+        }
+      };
+      const double size0 = cand.size;
+      Vec2 c;
+      if (!place_on(d, e, cand, c)) { close_segment(); continue; }
+      bool fitted = false;
+      const Vec2 c_placed = c;
+      bool ok = treat_boundary(d, e, cand, c, fitted) == Fit::ok;
+      if (!ok) ++m_out.stats.boundary_rejects;
+      ok = ok && certify(cand, c, d, e);
+      if (!ok) {
+        cand.resize(size0);
+        if (!wall_fallback(d, e, cand, c_placed, c)) {
+          close_segment();
+          continue;
+        }
+        ++m_out.stats.wall_placements;
+        fitted = true;
+        m_over.clear();
+      }
+      if (m_over.empty()) {  // accept (Fig. 9A)
+        instance(cand, c, m_tmp);
+        accept(cand, c, fitted);
+        const int n = new_node(static_cast<int>(m_out.particles.count()) - 1);
+        link(m_cursor, n);
+        link(n, e_node);
+        ++m_front_size;
+        m_nodes[m_cursor].dead = false;
+        m_cursor = e_node;
+        consecutive_dead = 0;
+        failures = 0;
+        m_src.next(cand);
+        continue;
+      }
+      // Fig. 9B-D: the nearest overlapped front node after e and before d, within the window.
+      cand.resize(size0);
+      auto hit = [&](int node) {
+        const int el = m_nodes[node].elem;
+        return el >= 0 && std::find(m_over.begin(), m_over.end(), el) != m_over.end();
+      };
+      // The two searches cover disjoint halves of the loop, so 9D means two nodes.
+      int after = -1, before = -1;
+      const int window = std::min(tol::front_window, (m_front_size - 2) / 2);
+      {
+        int k = m_nodes[e_node].next;
+        for (int s = 0; s < window; ++s, k = m_nodes[k].next)
+          if (hit(k)) { after = k; break; }
+        k = m_nodes[m_cursor].prev;
+        for (int s = 0; s < window; ++s, k = m_nodes[k].prev)
+          if (hit(k)) { before = k; break; }
+      }
+      if (m_trace) {
+        std::fprintf(stderr, "overlap d=%d e=%d front=%d over:", d, e, m_front_size);
+        for (int j : m_over) std::fprintf(stderr, " %d", j);
+        std::fprintf(stderr, " after=%d before=%d\n", after >= 0 ? m_nodes[after].elem : -9, before >= 0 ? m_nodes[before].elem : -9);
+      }
+      if (after < 0 && before < 0) { close_segment(); continue; }
+      ++m_out.stats.front_updates;
+      consecutive_dead = 0;
+      if (after >= 0 && before >= 0) {  // 9D: segment before -> after
+        remove_between(before, after);
+        m_cursor = before;
+      } else if (after >= 0) {  // 9B: segment d -> after
+        remove_between(m_cursor, after);
+      } else {  // 9C: segment before -> e
+        remove_between(before, e_node);
+        m_cursor = before;
+      }
+    }
+  }
+  m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return std::move(m_out);
+}
+
+}  // namespace afpack::detail

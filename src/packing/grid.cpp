@@ -1,0 +1,47 @@
+#include "afpack/packing/grid.h"
+
+#include <algorithm>
+
+namespace afpack {
+
+void Cell_index::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
+  m_lo = lo;
+  const double w = std::max(hi.x - lo.x, h), ht = std::max(hi.y - lo.y, h);
+  m_h = h;
+  while ((w / m_h + 1) * (ht / m_h + 1) > static_cast<double>(max_cells)) m_h *= 1.5;
+  m_nx = static_cast<int>(w / m_h) + 1;
+  m_ny = static_cast<int>(ht / m_h) + 1;
+}
+
+void Particle_grid::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
+  m_index.init(lo, hi, h, max_cells);
+  m_head.assign(static_cast<std::size_t>(m_index.cells()), -1);
+  m_next.clear();
+}
+
+void Particle_grid::insert(int id, Vec2 c) {
+  if (static_cast<int>(m_next.size()) <= id) m_next.resize(id + 1, -1);
+  const int k = m_index.cell(m_index.cx(c.x), m_index.cy(c.y));
+  m_next[id] = m_head[k];
+  m_head[k] = id;
+}
+
+void Segment_grid::init(Vec2 lo, Vec2 hi, double h, const std::vector<std::pair<Vec2, Vec2>>& segs) {
+  m_index.init(lo, hi, h, 4 << 20);
+  const std::size_t nc = static_cast<std::size_t>(m_index.cells());
+  std::vector<int> count(nc + 1, 0);
+  auto each_cell = [&](const std::pair<Vec2, Vec2>& s, auto&& f) {
+    const int x0 = m_index.cx(std::min(s.first.x, s.second.x)), x1 = m_index.cx(std::max(s.first.x, s.second.x));
+    const int y0 = m_index.cy(std::min(s.first.y, s.second.y)), y1 = m_index.cy(std::max(s.first.y, s.second.y));
+    for (int iy = y0; iy <= y1; ++iy)
+      for (int ix = x0; ix <= x1; ++ix) f(m_index.cell(ix, iy));
+  };
+  for (const auto& s : segs) each_cell(s, [&](int k) { ++count[k + 1]; });
+  for (std::size_t k = 0; k < nc; ++k) count[k + 1] += count[k];
+  m_start = count;
+  m_items.assign(static_cast<std::size_t>(count[nc]), 0);
+  std::vector<int> fill(count.begin(), count.end() - 1);
+  for (std::size_t i = 0; i < segs.size(); ++i) each_cell(segs[i], [&](int k) { m_items[fill[k]++] = static_cast<int>(i); });
+}
+
+}  // namespace afpack

@@ -1,0 +1,16 @@
+#include "afpack/core/error.h"
+#include "pack_dispatch.h"
+
+namespace afpack {
+
+Packing pack(const Domain& d, const Pack_params& p) {
+  if (p.method != "closed") throw Input_error("method: '" + p.method + "' is not implemented yet (use 'closed')");
+  switch (p.kernel) {
+    case Kernel_mode::fast: return detail::pack_fast(d, p);
+    case Kernel_mode::filtered: return detail::pack_filtered(d, p);
+    case Kernel_mode::exact: return detail::pack_exact(d, p);
+  }
+  return {};
+}
+
+}  // namespace afpack

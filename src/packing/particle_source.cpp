@@ -1,0 +1,41 @@
+#include "afpack/packing/particle_source.h"
+
+#include "afpack/core/detmath.h"
+
+namespace afpack {
+
+void Candidate::resize(double s) {
+  size = s;
+  transform_shape(ref, angle_deg * (detmath::pi / 180.0), s, s, offsets);
+  radius = circumradius(view());
+}
+
+Particle_source::Particle_source(const Particle_params& p, std::uint64_t seed) : m_params(p), m_rng(seed) {
+  double total = 0;
+  for (const Shape_spec& s : p.shapes) total += s.fraction;
+  double acc = 0;
+  for (const Shape_spec& s : p.shapes) {
+    acc += s.fraction / total;
+    m_cdf.push_back(acc);
+  }
+  if (!m_cdf.empty()) m_cdf.back() = 1.0;
+}
+
+void Particle_source::next(Candidate& c) {
+  const double u = m_rng.uniform01();
+  int k = 0;
+  while (k + 1 < static_cast<int>(m_cdf.size()) && u >= m_cdf[k]) ++k;
+  const Shape_spec& spec = m_params.shapes[k];
+  c.shape = k;
+  if (spec.random_min > 0) {
+    const int n = spec.random_min + static_cast<int>(m_rng.below(spec.random_max - spec.random_min + 1));
+    c.ref = make_random_convex(n, m_rng);
+  } else {
+    c.ref = spec.ref;  // vector assignment reuses capacity
+  }
+  const double size = m_params.size.sample(m_rng);
+  c.angle_deg = m_params.rotation.sample(m_rng);
+  c.resize(size);
+}
+
+}  // namespace afpack

@@ -1,0 +1,386 @@
+#include "afpack/scene/scene.h"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "afpack/core/detmath.h"
+#include "afpack/core/error.h"
+#include "afpack/io/wkt.h"
+
+namespace afpack {
+
+namespace {
+
+using json = nlohmann::json;
+
+// A JSON object with its path ("particles.size") and the set of keys it may hold.
+class Obj {
+ public:
+  Obj(const json& j, std::string path, const std::string& src, std::set<std::string> allowed)
+      : m_j(j), m_path(std::move(path)), m_src(src) {
+    if (!j.is_object()) fail("must be an object");
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (!allowed.count(it.key()))
+        throw Input_error(m_src + ": " + field(it.key()) + ": unknown field");
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw Input_error(m_src + ": " + (m_path.empty() ? std::string("scene") : m_path) + ": " + what);
+  }
+  std::string field(const std::string& k) const { return m_path.empty() ? k : m_path + "." + k; }
+  bool has(const std::string& k) const { return m_j.contains(k); }
+  const json& raw(const std::string& k) const {
+    if (!has(k)) throw Input_error(m_src + ": " + field(k) + ": missing required field");
+    return m_j.at(k);
+  }
+  double num(const std::string& k) const {
+    const json& v = raw(k);
+    if (!v.is_number()) throw Input_error(m_src + ": " + field(k) + ": must be a number");
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) throw Input_error(m_src + ": " + field(k) + ": must be finite");
+    return d;
+  }
+  double num(const std::string& k, double def) const { return has(k) ? num(k) : def; }
+  double positive(const std::string& k) const {
+    const double d = num(k);
+    if (!(d > 0)) throw Input_error(m_src + ": " + field(k) + ": must be > 0");
+    return d;
+  }
+  double positive(const std::string& k, double def) const { return has(k) ? positive(k) : def; }
+  long integer(const std::string& k, long lo, long hi) const {
+    const json& v = raw(k);
+    if (!v.is_number_integer()) throw Input_error(m_src + ": " + field(k) + ": must be an integer");
+    const long x = v.get<long>();
+    if (x < lo || x > hi)
+      throw Input_error(m_src + ": " + field(k) + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return x;
+  }
+  long integer(const std::string& k, long lo, long hi, long def) const { return has(k) ? integer(k, lo, hi) : def; }
+  std::string str(const std::string& k) const {
+    const json& v = raw(k);
+    if (!v.is_string()) throw Input_error(m_src + ": " + field(k) + ": must be a string");
+    return v.get<std::string>();
+  }
+  std::string str(const std::string& k, const std::string& def) const { return has(k) ? str(k) : def; }
+  bool boolean(const std::string& k, bool def) const {
+    if (!has(k)) return def;
+    if (!raw(k).is_boolean()) throw Input_error(m_src + ": " + field(k) + ": must be true or false");
+    return raw(k).get<bool>();
+  }
+  Vec2 point(const std::string& k) const {
+    const json& v = raw(k);
+    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+      throw Input_error(m_src + ": " + field(k) + ": must be [x, y]");
+    const Vec2 p{v[0].get<double>(), v[1].get<double>()};
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Input_error(m_src + ": " + field(k) + ": must be finite");
+    return p;
+  }
+  Vec2 point(const std::string& k, Vec2 def) const { return has(k) ? point(k) : def; }
+  Obj sub(const std::string& k, std::set<std::string> allowed) const { return Obj(raw(k), field(k), m_src, std::move(allowed)); }
+  const std::string& src() const { return m_src; }
+
+ private:
+  const json& m_j;
+  std::string m_path;
+  const std::string& m_src;
+};
+
+// ---- distributions ----------------------------------------------------------------
+Distribution parse_distribution(const Obj& parent, const std::string& key, bool angle) {
+  const json& j = parent.raw(key);
+  const std::string path = parent.field(key);
+  if (j.is_object() && j.contains("fixed")) {
+    Obj o(j, path, parent.src(), {"fixed"});
+    return Distribution::fixed(o.num("fixed"));
+  }
+  Obj o(j, path, parent.src(), {"distribution", "min", "max", "mean", "std", "mu", "sigma"});
+  const std::string kind = o.str("distribution");
+  Distribution d;
+  d.min = o.num("min");
+  d.max = o.num("max");
+  if (kind == "uniform") {
+    d.kind = Distribution::Kind::uniform;
+    for (const char* k : {"mean", "std", "mu", "sigma"})
+      if (o.has(k)) throw Input_error(parent.src() + ": " + o.field(k) + ": not a parameter of a uniform distribution");
+  } else if (kind == "normal") {
+    d.kind = Distribution::Kind::normal;
+    d.a = o.num("mean");
+    d.b = o.num("std");
+  } else if (kind == "lognormal") {
+    d.kind = Distribution::Kind::lognormal;
+    d.a = o.num("mu");
+    d.b = o.num("sigma");
+  } else {
+    o.fail("distribution must be \"uniform\", \"normal\" or \"lognormal\" (or use {\"fixed\": value})");
+  }
+  d.validate(parent.src() + ": " + path);
+  if (!angle && !(d.min > 0)) throw Input_error(parent.src() + ": " + path + ".min: sizes must be > 0");
+  return d;
+}
+
+// ---- shapes -------------------------------------------------------------------------
+Shape_spec parse_shape(const json& j, const std::string& path, const std::string& src) {
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    throw Input_error(src + ": " + path + ": a shape needs a \"type\" string");
+  const std::string type = j["type"].get<std::string>();
+  Shape_spec s;
+  auto fraction = [&](const Obj& o) { s.fraction = o.positive("fraction", 1.0); };
+  try {
+    if (type == "regular") {
+      Obj o(j, path, src, {"type", "vertices", "fraction"});
+      const long n = o.integer("vertices", 3, 1000);
+      s.ref = make_regular(static_cast<int>(n));
+      s.name = "regular" + std::to_string(n);
+      fraction(o);
+    } else if (type == "rectangle") {
+      Obj o(j, path, src, {"type", "aspect", "fraction"});
+      s.ref = make_rectangle(o.positive("aspect", 1.0));
+      s.name = "rectangle";
+      fraction(o);
+    } else if (type == "polygon") {
+      Obj o(j, path, src, {"type", "points", "fraction"});
+      const json& pts = o.raw("points");
+      if (!pts.is_array()) throw Input_error(src + ": " + o.field("points") + ": must be a list of [x, y]");
+      std::vector<Vec2> v;
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const json& q = pts[i];
+        if (!q.is_array() || q.size() != 2 || !q[0].is_number() || !q[1].is_number())
+          throw Input_error(src + ": " + o.field("points") + "[" + std::to_string(i) + "]: must be [x, y]");
+        v.push_back({q[0].get<double>(), q[1].get<double>()});
+      }
+      s.ref = make_from_points(v, src + ": " + o.field("points"));
+      s.name = "polygon";
+      fraction(o);
+    } else if (type == "random_convex") {
+      Obj o(j, path, src, {"type", "min_vertices", "max_vertices", "fraction"});
+      s.random_min = static_cast<int>(o.integer("min_vertices", 3, 256));
+      s.random_max = static_cast<int>(o.integer("max_vertices", 3, 256));
+      if (s.random_max < s.random_min) o.fail("max_vertices must be >= min_vertices");
+      s.name = "random_convex";
+      fraction(o);
+    } else if (type == "ellipse" || type == "superellipse") {
+      const bool se = type == "superellipse";
+      Obj o(j, path, src, se ? std::set<std::string>{"type", "aspect", "m", "vertices", "tolerance", "fraction"}
+                             : std::set<std::string>{"type", "aspect", "vertices", "tolerance", "fraction"});
+      const double aspect = o.positive("aspect", 1.0);
+      const double m = se ? o.num("m") : 2.0;
+      if (o.has("vertices") && o.has("tolerance")) o.fail("give either vertices or tolerance, not both");
+      const int nv = static_cast<int>(o.integer("vertices", 3, 4096, 0));
+      const double tolv = o.positive("tolerance", 2e-3);
+      s.ref = make_superellipse(aspect, 1.0, m, tolv, nv);
+      s.name = type;
+      fraction(o);
+    } else {
+      throw Input_error(src + ": " + path + ".type: unknown shape '" + type +
+                        "' (regular, rectangle, polygon, random_convex, ellipse, superellipse)");
+    }
+  } catch (const Input_error& e) {
+    const std::string m = e.what();
+    if (m.rfind(src, 0) == 0) throw;
+    throw Input_error(src + ": " + path + ": " + m);
+  }
+  return s;
+}
+
+// ---- domain -------------------------------------------------------------------------
+Ring parse_primitive(const json& j, const std::string& path, const std::string& src) {
+  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
+    throw Input_error(src + ": " + path + ": needs a \"type\" (rectangle, regular, circle, ellipse, superellipse)");
+  const std::string type = j["type"].get<std::string>();
+  Ring r;
+  try {
+    if (type == "rectangle") {
+      Obj o(j, path, src, {"type", "width", "height", "origin"});
+      const double w = o.positive("width"), h = o.positive("height");
+      const Vec2 p = o.point("origin", {0, 0});
+      r = {p, {p.x + w, p.y}, {p.x + w, p.y + h}, {p.x, p.y + h}};
+    } else if (type == "regular") {
+      Obj o(j, path, src, {"type", "vertices", "radius", "center", "rotation"});
+      const Shape s = make_regular(static_cast<int>(o.integer("vertices", 3, 100000)));
+      const double rad = o.positive("radius");
+      const Vec2 c = o.point("center", {0, 0});
+      std::vector<Vec2> v;
+      transform_shape(s, o.num("rotation", 0.0) * detmath::pi / 180, rad, rad, v);
+      for (Vec2 q : v) r.push_back(c + q);
+    } else if (type == "circle" || type == "ellipse" || type == "superellipse") {
+      const bool circle = type == "circle", se = type == "superellipse";
+      std::set<std::string> keys{"type", "center", "vertices", "tolerance", "rotation"};
+      if (circle) keys.insert("radius");
+      else {
+        keys.insert("a");
+        keys.insert("b");
+      }
+      if (se) keys.insert("m");
+      Obj o(j, path, src, keys);
+      const double a = circle ? o.positive("radius") : o.positive("a");
+      const double b = circle ? a : o.positive("b");
+      const double m = se ? o.num("m") : 2.0;
+      if (o.has("vertices") && o.has("tolerance")) o.fail("give either vertices or tolerance, not both");
+      const int nv = static_cast<int>(o.integer("vertices", 3, 100000, 0));
+      // Tolerance is a chord height in domain units; make_superellipse takes it relative.
+      const double tolv = o.positive("tolerance", 1e-3 * std::max(a, b));
+      const Shape s = make_superellipse(a, b, m, tolv / std::max(a, b), nv);
+      // Undo the unit-circumradius normalisation: the shape's extreme x is a (by symmetry).
+      double xmax = 0;
+      for (Vec2 q : s.v) xmax = std::max(xmax, q.x);
+      const double k = a / xmax;
+      const Vec2 c = o.point("center", {0, 0});
+      std::vector<Vec2> v;
+      transform_shape(s, o.num("rotation", 0.0) * detmath::pi / 180, k, k, v);
+      for (Vec2 q : v) r.push_back(c + q);
+    } else {
+      throw Input_error(src + ": " + path + ".type: unknown primitive '" + type +
+                        "' (rectangle, regular, circle, ellipse, superellipse)");
+    }
+  } catch (const Input_error& e) {
+    const std::string m = e.what();
+    if (m.rfind(src, 0) == 0) throw;
+    throw Input_error(src + ": " + path + ": " + m);
+  }
+  return r;
+}
+
+std::string join_path(const std::string& base, const std::string& rel) {
+  if (rel.empty() || rel[0] == '/' || base.empty()) return rel;
+  return base + "/" + rel;
+}
+
+Domain parse_domain(const Obj& scene, const std::string& base) {
+  const json& j = scene.raw("domain");
+  const std::string src = scene.src();
+  if (!j.is_object()) throw Input_error(src + ": domain: must be an object");
+  Domain d;
+  std::string where = src + ": domain";
+  if (j.contains("wkt") || j.contains("wkt_file")) {
+    Obj o(j, "domain", src, {"wkt", "wkt_file"});
+    if (o.has("wkt") && o.has("wkt_file")) o.fail("give either wkt or wkt_file, not both");
+    if (o.has("wkt")) {
+      d = parse_wkt_domain(o.str("wkt"), src + ": domain.wkt");
+      where = src + ": domain.wkt";
+    } else {
+      const std::string file = join_path(base, o.str("wkt_file"));
+      d = parse_wkt_domain(read_file(file), file);
+      where = file;
+    }
+  } else {
+    Region g;
+    g.outer = parse_primitive(j, "domain", src);
+    d.regions.push_back(g);
+  }
+  d.validate(where);
+  return d;
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw Input_error(path + ": cannot open file");
+  std::ostringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+Scene parse_scene(const std::string& text, const std::string& source, const std::string& base_dir) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // Convert the byte offset into line:column.
+    std::size_t line = 1, col = 1;
+    for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
+      if (text[i] == '\n') { ++line; col = 1; } else ++col;
+    }
+    std::string msg = e.what();
+    const auto p = msg.find("syntax error");
+    throw Input_error(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " +
+                      (p == std::string::npos ? msg : msg.substr(p)));
+  }
+  Scene sc;
+  sc.path = source;
+  Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary"});
+  // Holes beside a primitive domain: WKT rings or primitives.
+  sc.domain = [&] {
+    const json& dj = o.raw("domain");
+    if (dj.is_object() && !dj.contains("wkt") && !dj.contains("wkt_file") && o.has("holes")) {
+      Domain d;
+      Region g;
+      g.outer = parse_primitive(dj, "domain", source);
+      const json& hs = o.raw("holes");
+      if (!hs.is_array()) o.fail("holes must be a list");
+      for (std::size_t i = 0; i < hs.size(); ++i) {
+        const std::string path = "holes[" + std::to_string(i) + "]";
+        if (hs[i].is_string()) {
+          Domain hd = parse_wkt_domain("POLYGON(" + hs[i].get<std::string>() + ")", source + ": " + path);
+          if (hd.regions.size() != 1 || !hd.regions[0].holes.empty())
+            throw Input_error(source + ": " + path + ": must be one WKT ring");
+          g.holes.push_back(hd.regions[0].outer);
+        } else {
+          g.holes.push_back(parse_primitive(hs[i], path, source));
+        }
+      }
+      d.regions.push_back(g);
+      d.validate(source + ": domain");
+      return d;
+    }
+    if (o.has("holes")) o.fail("holes: only allowed with a primitive domain (put WKT holes in the WKT)");
+    return parse_domain(o, base_dir);
+  }();
+
+  Pack_params& p = sc.params;
+  {
+    Obj po = o.sub("particles", {"shapes", "size", "rotation"});
+    const json& shapes = po.raw("shapes");
+    if (!shapes.is_array() || shapes.empty()) po.fail("shapes must be a non-empty list");
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      p.particles.shapes.push_back(parse_shape(shapes[i], "particles.shapes[" + std::to_string(i) + "]", source));
+    p.particles.size = parse_distribution(po, "size", false);
+    p.particles.rotation = po.has("rotation") ? parse_distribution(po, "rotation", true) : Distribution::uniform(0, 360);
+  }
+  p.method = o.str("method", "closed");
+  if (p.method != "closed" && p.method != "open")
+    throw Input_error(source + ": method: must be \"closed\" or \"open\"");
+  p.kernel = parse_kernel_mode(o.str("kernel", "filtered"), source + ": kernel");
+  p.seed = static_cast<std::uint64_t>(o.integer("seed", 0, 9007199254740991L, 1));
+  p.max_particles = o.integer("max_particles", 1, 100000000L, 1000000);
+  if (o.has("initial_front")) {
+    Obj f = o.sub("initial_front", {"type", "point", "polygon", "hole"});
+    p.initial_front = f.str("type", "auto");
+    if (p.initial_front != "auto" && p.initial_front != "center" && p.initial_front != "seed" && p.initial_front != "hole")
+      throw Input_error(source + ": initial_front.type: must be auto, center, seed or hole");
+    if (p.initial_front == "seed") p.seed_point = f.point("point");
+    else if (f.has("point")) throw Input_error(source + ": initial_front.point: only with type \"seed\"");
+    p.ib_region = static_cast<int>(f.integer("polygon", 0, 1000000, 0));
+    p.ib_hole = static_cast<int>(f.integer("hole", 0, 1000000, 0));
+    if (p.initial_front == "hole" || p.initial_front == "auto") {
+      // Checked here so that a bad index is a scene error, not a packing error.
+      bool any_holes = false;
+      for (const Region& g : sc.domain.regions) any_holes = any_holes || !g.holes.empty();
+      if ((p.initial_front == "hole" || (any_holes && (f.has("hole") || f.has("polygon")))) &&
+          (p.ib_region >= (int)sc.domain.regions.size() || p.ib_hole >= (int)sc.domain.regions[p.ib_region].holes.size()))
+        throw Input_error(source + ": initial_front.hole: polygon " + std::to_string(p.ib_region) + " has no hole " +
+                          std::to_string(p.ib_hole));
+    }
+  }
+  if (o.has("boundary")) {
+    Obj b = o.sub("boundary", {"lambda_l", "lambda_u", "grow_to_touch"});
+    p.lambda_l = b.has("lambda_l") ? b.positive("lambda_l") : 0;
+    p.lambda_u = b.has("lambda_u") ? b.positive("lambda_u") : 0;
+    p.grow_to_boundary = b.boolean("grow_to_touch", true);
+    const double lo = p.lambda_l > 0 ? p.lambda_l : p.particles.size.min;
+    const double hi = p.lambda_u > 0 ? p.lambda_u : p.particles.size.max;
+    if (lo > hi) throw Input_error(source + ": boundary: lambda_l must not exceed lambda_u");
+  }
+  if (p.method == "open") throw Input_error(source + ": method: \"open\" is not implemented yet (issue 4); use \"closed\"");
+  return sc;
+}
+
+Scene load_scene(const std::string& path) {
+  const std::string text = read_file(path);
+  const auto slash = path.find_last_of('/');
+  return parse_scene(text, path, slash == std::string::npos ? std::string() : path.substr(0, slash));
+}
+
+}  // namespace afpack

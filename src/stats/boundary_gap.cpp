@@ -1,0 +1,79 @@
+#include "afpack/stats/boundary_gap.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "afpack/packing/grid.h"
+
+namespace afpack {
+
+namespace {
+double point_polygon_distance(Vec2 p, Poly_view v) {
+  bool inside = true;
+  double best = HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % v.n], t = b - a;
+    if (cross(t, p - a) < 0) inside = false;
+    const double l2 = norm2(t);
+    const double u = l2 > 0 ? std::clamp(dot(p - a, t) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, norm(p - (a + u * t)));
+  }
+  return inside ? 0.0 : best;
+}
+}  // namespace
+
+Boundary_gap boundary_gap(const Domain& d, const Particle_set& ps) {
+  Boundary_gap g;
+  const std::size_t n = ps.count();
+  if (n == 0) return g;
+  double smin = HUGE_VAL, smean = 0, rmax = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    smin = std::min(smin, ps.size[i]);
+    smean += ps.size[i];
+    rmax = std::max<double>(rmax, ps.radius[i]);
+  }
+  smean /= n;
+  Vec2 lo, hi;
+  d.bbox(lo, hi);
+  Particle_grid grid;
+  grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * (std::int64_t)n));
+  for (std::size_t i = 0; i < n; ++i) grid.insert(static_cast<int>(i), ps.center[i]);
+  const double cap = 4 * rmax;  // farther than this counts as cap
+  double sum = 0;
+  for (const Boundary_segment& s : d.segments()) {
+    const double len = norm(s.b - s.a);
+    const int k = std::max(1, static_cast<int>(std::ceil(len / (0.25 * smin))));
+    for (int i = 0; i < k; ++i) {
+      const Vec2 p = s.a + ((i + 0.5) / k) * (s.b - s.a);
+      double best = cap;
+      grid.query(p, cap + rmax, [&](int j) { best = std::min(best, point_polygon_distance(p, ps.poly(j))); });
+      sum += best;
+      g.max = std::max(g.max, best);
+      ++g.samples;
+    }
+  }
+  g.mean = sum / g.samples / smean;
+  g.max /= smean;
+  // Fitted particles that really touch a boundary line (Alg. 4 output).
+  long fitted = 0, touching = 0;
+  const auto segs = d.segments();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!ps.fitted[i]) continue;
+    ++fitted;
+    const Poly_view v = ps.poly(i);
+    double best = HUGE_VAL;
+    for (const Boundary_segment& s : segs) {
+      if (norm(s.a - ps.center[i]) > 2 * rmax + norm(s.b - s.a)) continue;
+      for (int k = 0; k < v.n; ++k) {
+        const Vec2 t = s.b - s.a;
+        const double u = std::clamp(dot(v[k] - s.a, t) / norm2(t), 0.0, 1.0);
+        best = std::min(best, norm(v[k] - (s.a + u * t)));
+      }
+    }
+    if (best <= 1e-9 * ps.size[i]) ++touching;
+  }
+  g.touching_fraction = fitted ? static_cast<double>(touching) / fitted : 1.0;
+  return g;
+}
+
+}  // namespace afpack

@@ -1,0 +1,140 @@
+#include "afpack/verify/verify.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "afpack/geometry/contact.h"
+#include "afpack/geometry/hull.h"
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include "afpack/packing/grid.h"
+
+namespace afpack {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;  // exact predicates only
+
+// A point strictly inside the convex polygon p, certified with exact orientation.
+bool interior_point(Poly_view p, Vec2& out) {
+  auto strictly_inside = [&](Vec2 q) {
+    for (int i = 0; i < p.n; ++i)
+      if (CGAL::orientation(K::Point_2(p[i].x, p[i].y), K::Point_2(p[(i + 1) % p.n].x, p[(i + 1) % p.n].y),
+                            K::Point_2(q.x, q.y)) != CGAL::LEFT_TURN)
+        return false;
+    return true;
+  };
+  Vec2 m{0, 0};
+  for (int i = 0; i < p.n; ++i) m = m + p[i];
+  m = (1.0 / p.n) * m;
+  if (strictly_inside(m)) return (out = m, true);
+  for (int i = 2; i < p.n; ++i) {  // centroids of fan triangles
+    const Vec2 q{(p[0].x + p[i - 1].x + p[i].x) / 3, (p[0].y + p[i - 1].y + p[i].y) / 3};
+    if (strictly_inside(q)) return (out = q, true);
+  }
+  return false;
+}
+
+std::string jstr(const std::string& s) {
+  std::string r = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') r += '\\';
+    r += c;
+  }
+  return r + "\"";
+}
+}  // namespace
+
+std::string Verify_report::to_json() const {
+  std::string s = "{\"certified\": " + std::string(certified() ? "true" : "false") +
+                  ", \"particles\": " + std::to_string(particles) +
+                  ", \"overlapping_pairs\": " + std::to_string(overlapping_pairs) +
+                  ", \"outside\": " + std::to_string(outside) + ", \"nonconvex\": " + std::to_string(nonconvex) +
+                  ", \"touching_pairs\": " + std::to_string(touching_pairs) + ", \"violations\": [";
+  for (std::size_t i = 0; i < violations.size(); ++i) s += (i ? ", " : "") + jstr(violations[i]);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.3f", time_s);
+  return s + "], \"time_s\": " + buf + "}";
+}
+
+Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& particles) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Verify_report r;
+  r.particles = static_cast<long>(particles.size());
+  auto note = [&](const std::string& s) {
+    if (r.violations.size() < 10) r.violations.push_back(s);
+  };
+  std::vector<Ring> ps = particles;
+  std::vector<char> ok(ps.size(), 1);
+  std::vector<Vec2> centre(ps.size());
+  std::vector<double> rad(ps.size(), 0);
+  double rmax = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    Ring& p = ps[i];
+    Poly_view v{p.data(), (int)p.size()};
+    if (!is_strictly_convex_ccw(v)) {
+      std::reverse(p.begin(), p.end());
+      v = {p.data(), (int)p.size()};
+    }
+    if (!is_strictly_convex_ccw(v)) {
+      ++r.nonconvex;
+      ok[i] = 0;
+      note("particle " + std::to_string(i + 1) + " is not strictly convex");
+      continue;
+    }
+    Vec2 m{0, 0};
+    for (Vec2 q : p) m = m + q;
+    centre[i] = (1.0 / p.size()) * m;
+    for (Vec2 q : p) rad[i] = std::max(rad[i], norm(q - centre[i]));
+    rad[i] *= 1 + 1e-12;
+    rmax = std::max(rmax, rad[i]);
+  }
+  // Containment: no boundary segment crosses the interior, and an interior point is in
+  // the domain (then the connected interior is, and the closed particle in the closed domain).
+  Vec2 lo, hi;
+  domain.bbox(lo, hi);
+  const auto segs = domain.segments();
+  std::vector<std::pair<Vec2, Vec2>> sp;
+  for (const auto& s : segs) sp.push_back({s.a, s.b});
+  Segment_grid sg;
+  sg.init(lo, hi, std::max(2 * rmax, 1e-300), sp);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ok[i]) continue;
+    const Poly_view v{ps[i].data(), (int)ps[i].size()};
+    bool out = false;
+    sg.query(centre[i], rad[i], [&](int s) {
+      if (out) return;
+      const Vec2 two[2] = {segs[s].a, segs[s].b};
+      if (polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap) out = true;
+    });
+    Vec2 q;
+    if (!out && (!interior_point(v, q) || domain_side(domain, q) <= 0)) out = true;
+    if (out) {
+      ++r.outside;
+      note("particle " + std::to_string(i + 1) + " is not inside the domain");
+    }
+  }
+  // Pairs through a grid of centres; each pair is tested once (j < i).
+  Particle_grid g;
+  g.init(lo, hi, std::max(2 * rmax, 1e-300), std::max<std::int64_t>(1 << 16, 4 * (std::int64_t)ps.size()));
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (!ok[i]) continue;
+    const Poly_view v{ps[i].data(), (int)ps[i].size()};
+    g.query(centre[i], rad[i] + rmax, [&](int j) {
+      const double rr = rad[i] + rad[j];
+      if (norm2(centre[j] - centre[i]) > rr * rr) return;
+      const Contact_state st = polygon_contact<K>(v, Poly_view{ps[j].data(), (int)ps[j].size()});
+      if (st == Contact_state::overlap) {
+        ++r.overlapping_pairs;
+        note("particles " + std::to_string(j + 1) + " and " + std::to_string(i + 1) + " overlap");
+      } else if (st == Contact_state::touch) {
+        ++r.touching_pairs;
+      }
+    });
+    g.insert(static_cast<int>(i), centre[i]);
+  }
+  r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace afpack
