@@ -188,6 +188,12 @@ class Closed_packer {
     return Fit::ok;
   }
 
+  // Segments of P0's ring when P0 is d or e: the particle touches them by construction,
+  // so they are neither fitted against nor, up to rounding, a containment failure.
+  bool touches_by_construction(int s, int d, int e) const {
+    return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
+  }
+
   // Boundary treatment of a placed candidate (Alg. 6 step 4b, Fig. 10, Eq. 17-18):
   // fit to the most penetrated boundary line, then re-check the others (corners),
   // each re-fit only shrinking. With grow_to_boundary, a clear particle whose line is
@@ -207,6 +213,7 @@ class Closed_packer {
       double td = HUGE_VAL;
       bool crossing = false;
       for (int s : m_segs_near) {
+        if (touches_by_construction(s, d, e)) continue;
         const double dist = line_distance(v, s);
         if (dist == HUGE_VAL) continue;
         if (dist < 0 && crosses(v, s)) {
@@ -338,9 +345,7 @@ class Closed_packer {
       near_segments(c, cand.radius, m_segs_near);
       for (int s : m_segs_near)
         if (crosses(v, s)) {
-          const Boundary_segment& b = m_segs[s];
-          const bool ib = (d == -1 || e == -1) && b.region == m_p.ib_region && b.ring == m_p.ib_hole + 1;
-          (ib || s == wall ? rounding : outside) = true;
+          (touches_by_construction(s, d, e) || s == wall ? rounding : outside) = true;
         }
       if (!m_segs_near.empty() && domain_side(m_dom, c) <= 0) outside = true;
       if (outside) return false;
@@ -566,6 +571,7 @@ Packing Closed_packer<K>::run() {
         m_over.clear();
       }
       if (m_over.empty()) {  // accept (Fig. 9A)
+        fitted = fitted || d == -1 || e == -1;  // touches the interior boundary P0
         instance(cand, c, m_tmp);
         accept(cand, c, fitted);
         const int n = new_node(static_cast<int>(m_out.particles.count()) - 1);
@@ -573,7 +579,10 @@ Packing Closed_packer<K>::run() {
         link(n, e_node);
         ++m_front_size;
         m_nodes[m_cursor].dead = false;
-        m_cursor = e_node;
+        // §3.2.2: while P0 is on the front, keep placing against it so the ring around the
+        // interior boundary closes first (d -> n -> P0: next is n -> P0; P0 -> n: P0 -> n).
+        // Otherwise move on along the front (§3.3: after P1 -> P2, the segment P2 -> P3).
+        m_cursor = e == -1 ? n : (d == -1 ? m_cursor : e_node);
         consecutive_dead = 0;
         failures = 0;
         m_src.next(cand);
