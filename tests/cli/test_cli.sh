@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# CLI contract: exit codes and one-line errors; pack output certified by verify.
+set -u
+bin="$1"; data="$2"; tmp="$(mktemp -d)"; fail=0
+trap 'rm -rf "$tmp"' EXIT
+check() {  # name expected_rc pattern cmd...
+  local name="$1" want="$2" pat="$3"; shift 3
+  out="$("$@" 2>&1)"; rc=$?
+  if [ "$rc" != "$want" ]; then echo "FAIL $name: exit $rc, want $want: $out"; fail=1; return; fi
+  if [ -n "$pat" ] && ! grep -q -- "$pat" <<<"$out"; then echo "FAIL $name: no '$pat' in: $out"; fail=1; fi
+}
+check help 0 "afpack pack" "$bin" --help
+check unknown-command 2 "unknown command" "$bin" frobnicate
+check missing-scene 2 "cannot open file" "$bin" pack "$tmp/none.json" --out "$tmp/o"
+check no-out 2 "--out DIR is required" "$bin" pack "$data/default.json"
+check bad-kernel 2 "unknown kernel" "$bin" pack "$data/default.json" --out "$tmp/o" --kernel wrong
+[ -e "$tmp/o" ] && { echo "FAIL: bad input left an output directory"; fail=1; }
+check pack 0 '"overlapping_pairs": 0' "$bin" pack "$data/default.json" --out "$tmp/o" --max-particles 300
+for f in particles.wkt particles.csv domain.wkt report.json packing.svg; do
+  [ -s "$tmp/o/$f" ] || { echo "FAIL: missing $f"; fail=1; }
+done
+check verify-ok 0 '"certified": true' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt"
+# Corrupt one particle so it overlaps its neighbour: verify must say so and exit 1.
+head -n 1 "$tmp/o/particles.wkt" > "$tmp/bad.wkt"; head -n 1 "$tmp/o/particles.wkt" >> "$tmp/bad.wkt"
+check verify-overlap 1 '"overlapping_pairs": 1' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/bad.wkt"
+echo "POLYGON((0 0, 1 0))" > "$tmp/broken.wkt"
+check verify-bad-input 2 "broken.wkt:1:" "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/broken.wkt"
+exit $fail

@@ -1,0 +1,133 @@
+// The closed form on the bundled scenes: certified by the exact verifier, boundary
+// fits really touch, deterministic, and every kernel mode runs it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "afpack/io/outputs.h"
+#include "afpack/io/wkt.h"
+#include "afpack/scene/scene.h"
+#include "afpack/verify/verify.h"
+
+using namespace afpack;
+
+namespace {
+
+const std::string data = std::string(AFPACK_SOURCE_DIR) + "/data/";
+
+Verify_report certify(const Domain& d, const Particle_set& ps) {
+  // Through the written text, as `afpack pack` does.
+  return verify_packing(d, parse_wkt_particles(particles_wkt(ps), "mem"));
+}
+
+class PaperScene : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(PaperScene, FilteredPackingIsCertifiedAndDense) {
+  Scene s = load_scene(data + "paper/" + GetParam() + ".json");
+  const Packing pk = pack(s.domain, s.params);
+  const Verify_report r = certify(s.domain, pk.particles);
+  EXPECT_EQ(r.overlapping_pairs, 0) << r.to_json();
+  EXPECT_EQ(r.outside, 0) << r.to_json();
+  EXPECT_EQ(r.nonconvex, 0);
+  EXPECT_FALSE(pk.stats.iteration_cap);
+  // The packing fills the domain: a front that stopped early would leave it sparse.
+  double area = 0;
+  for (std::size_t i = 0; i < pk.particles.count(); ++i) area += polygon_area(pk.particles.poly(i));
+  EXPECT_GT(area / s.domain.area(), GetParam() == "fig16_triangle" ? 0.5 : 0.6) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Data, PaperScene,
+                         ::testing::Values("fig16_triangle", "fig16_rectangle", "fig16_pentagon", "fig16_hexagon",
+                                           "fig16_heptagon", "fig16_mixed", "ib_triangle", "ib_rectangle",
+                                           "ib_horseshoe", "ib_circle", "eb_rectangle", "eb_circle",
+                                           "eb_superellipse"));
+
+TEST(ClosedForm, BoundaryFitsTouchTheBoundary) {  // Alg. 4
+  for (const char* name : {"eb_circle", "eb_superellipse", "fig16_pentagon"}) {
+    Scene s = load_scene(data + "paper/" + name + ".json");
+    const Packing pk = pack(s.domain, s.params);
+    const auto segs = s.domain.segments();
+    long fitted = 0;
+    for (std::size_t i = 0; i < pk.particles.count(); ++i) {
+      if (!pk.particles.fitted[i]) continue;
+      ++fitted;
+      const Poly_view v = pk.particles.poly(i);
+      long double best = HUGE_VALL;
+      for (const Boundary_segment& b : segs)
+        for (int k = 0; k < v.n; ++k) {
+          const long double tx = (long double)b.b.x - b.a.x, ty = (long double)b.b.y - b.a.y;
+          const long double px = (long double)v[k].x - b.a.x, py = (long double)v[k].y - b.a.y;
+          long double u = (px * tx + py * ty) / (tx * tx + ty * ty);
+          u = u < 0 ? 0 : (u > 1 ? 1 : u);
+          best = std::min(best, std::hypot(px - u * tx, py - u * ty));
+        }
+      EXPECT_LE((double)best, 1e-9 * pk.particles.size[i]) << name << " particle " << i + 1;
+    }
+    EXPECT_GT(fitted, 5) << name;
+    EXPECT_GT(pk.stats.boundary_fits, 0) << name;
+  }
+}
+
+TEST(ClosedForm, SameSceneAndSeedGiveByteIdenticalParticles) {
+  Scene s = load_scene(data + "default.json");
+  const std::string a = particles_wkt(pack(s.domain, s.params).particles);
+  const std::string b = particles_wkt(pack(s.domain, s.params).particles);
+  EXPECT_EQ(a, b);
+  s.params.seed = 2;
+  EXPECT_NE(a, particles_wkt(pack(s.domain, s.params).particles));
+}
+
+TEST(ClosedForm, AllKernelModesPackWithoutViolations) {
+  Scene s = load_scene(data + "paper/ib_circle.json");
+  s.params.max_particles = 400;
+  for (Kernel_mode m : {Kernel_mode::fast, Kernel_mode::filtered, Kernel_mode::exact}) {
+    s.params.kernel = m;
+    const Packing pk = pack(s.domain, s.params);
+    EXPECT_EQ(pk.particles.count(), 400u) << to_string(m);
+    const Verify_report r = certify(s.domain, pk.particles);
+    if (m != Kernel_mode::fast) {  // fast mode may fail by rounding; that is issue 5's count
+      EXPECT_TRUE(r.certified()) << to_string(m) << " " << r.to_json();
+      EXPECT_GT(pk.stats.exact_handoffs, 0);
+    }
+  }
+}
+
+TEST(ClosedForm, DomainSmallerThanAParticleTerminatesEmpty) {
+  Scene s = parse_scene(R"({"domain": {"type": "rectangle", "width": 0.5, "height": 0.5},
+     "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 1}}})", "t", "");
+  const Packing pk = pack(s.domain, s.params);
+  EXPECT_EQ(pk.particles.count(), 0u);
+}
+
+TEST(ClosedForm, MaxParticlesIsHonoured) {
+  Scene s = load_scene(data + "default.json");
+  s.params.max_particles = 57;
+  EXPECT_EQ(pack(s.domain, s.params).particles.count(), 57u);
+}
+
+TEST(Outputs, FailedRunLeavesThePreviousOutput) {
+  const std::string dir = ::testing::TempDir() + "afpack_out_test";
+  std::filesystem::remove_all(dir);
+  {
+    Staged_output o(dir);
+    o.add("a.txt", "old");
+    o.commit();
+  }
+  {
+    Staged_output o(dir);
+    o.add("a.txt", "new-but-incomplete");
+    // destroyed without commit: a failed run
+  }
+  EXPECT_EQ(read_file(dir + "/a.txt"), "old");
+  for (const auto& e : std::filesystem::directory_iterator(::testing::TempDir()))
+    EXPECT_EQ(e.path().filename().string().find("afpack_out_test.partial"), std::string::npos);
+  {
+    Staged_output o(dir);
+    o.add("a.txt", "new");
+    o.commit();
+  }
+  EXPECT_EQ(read_file(dir + "/a.txt"), "new");
+}

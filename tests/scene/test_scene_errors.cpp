@@ -1,0 +1,94 @@
+// Bad scenes and bad WKT: each must give an Input_error naming the field (or the
+// ring/vertex, or line:column) and saying what is wrong. Never a crash or a default.
+#include <gtest/gtest.h>
+
+#include "afpack/core/error.h"
+#include "afpack/io/wkt.h"
+#include "afpack/scene/scene.h"
+
+using namespace afpack;
+
+namespace {
+
+const char* good_particles =
+    R"j("particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 1, "max": 1.2}})j";
+
+std::string scene_with(const std::string& domain, const std::string& rest = "") {
+  return "{\"domain\": " + domain + ", " + good_particles + rest + "}";
+}
+
+struct Bad {
+  std::string name, text, must_contain;
+};
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene(text, "s.json", "");
+  } catch (const Input_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SceneErrors, EachBadSceneNamesItsProblem) {
+  const std::string rect = R"j({"type": "rectangle", "width": 10, "height": 10})j";
+  const std::vector<Bad> cases = {
+      {"invalid json", "{\"domain\": ", "s.json:1:"},
+      {"unknown top field", scene_with(rect, R"j(, "sede": 3)j"), "sede: unknown field"},
+      {"unknown nested field", scene_with(rect, "").replace(scene_with(rect, "").find("\"min\""), 5, "\"mni\""), "particles.size.mni: unknown field"},
+      {"wrong type", scene_with(rect, R"j(, "seed": "one")j"), "seed: must be an integer"},
+      {"missing particles", "{\"domain\": " + rect + "}", "particles: missing required field"},
+      {"min > max", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 2, "max": 1}}})j", "min must not exceed max"},
+      {"non-positive size", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 0, "max": 1}}})j", "sizes must be > 0"},
+      {"normal tail without mass", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "normal", "mean": 1, "std": 0.01, "min": 5, "max": 6}}})j", "mass"},
+      {"unknown shape", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "blob"}], "size": {"fixed": 1}}})j", "particles.shapes[0].type: unknown shape"},
+      {"two-gon", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "regular", "vertices": 2}], "size": {"fixed": 1}}})j", "particles.shapes[0].vertices: must be in [3"},
+      {"degenerate user polygon", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "polygon", "points": [[0,0],[1,1],[2,2]]}], "size": {"fixed": 1}}})j", "degenerate"},
+      {"unknown kernel", scene_with(rect, R"j(, "kernel": "approx")j"), "unknown kernel 'approx'"},
+      {"unknown method", scene_with(rect, R"j(, "method": "sideways")j"), "method: must be"},
+      {"missing wkt file", scene_with(R"j({"wkt_file": "/nonexistent/d.wkt"})j"), "/nonexistent/d.wkt: cannot open file"},
+      {"wkt unclosed ring", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10))"})j"), "ring 1 is not closed"},
+      {"wkt bad token", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 x, 0 0))"})j"), "domain.wkt:1:24: expected a number"},
+      {"wkt 3d", scene_with(R"j({"wkt": "POLYGON Z((0 0 0, 1 0 0, 1 1 0, 0 0 0))"})j"), "only 2D"},
+      {"wkt geometry type", scene_with(R"j({"wkt": "LINESTRING(0 0, 1 1)"})j"), "unsupported geometry 'LINESTRING'"},
+      {"self-intersecting", scene_with(R"j({"wkt": "POLYGON((0 0, 10 10, 10 0, 0 10, 0 0))"})j"), "outer ring is self-intersecting"},
+      {"hole outside", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (20 20, 21 20, 21 21, 20 20))"})j"), "hole 1 vertex 1 lies outside"},
+      {"hole crosses outer", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (5 5, 15 5, 15 6, 5 5))"})j"), "hole 1 crosses polygon 1 outer ring"},
+      {"holes cross", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (2 2, 5 2, 5 5, 2 5, 2 2), (4 4, 7 4, 7 7, 4 7, 4 4))"})j"), "hole 2 crosses polygon 1 hole 1"},
+      {"zero area", scene_with(R"j({"wkt": "POLYGON((0 0, 1 1, 2 2, 0 0))"})j"), "zero area"},
+      {"nan coordinate", scene_with(R"j({"wkt": "POLYGON((0 0, nan 0, 1 1, 0 0))"})j"), "not a finite number"},
+      {"negative width", scene_with(R"j({"type": "rectangle", "width": -1, "height": 1})j"), "domain.width: must be > 0"},
+      {"hole index", scene_with(rect, R"j(, "initial_front": {"type": "hole", "hole": 3})j"), "initial_front.hole: polygon 0 has no hole 3"},
+      {"holes with wkt", scene_with(R"j({"wkt": "POLYGON((0 0, 1 0, 1 1, 0 0))"})j", R"j(, "holes": ["(0 0, 1 0, 1 1, 0 0)"])j"), "holes: only allowed with a primitive domain"},
+      {"superellipse concave", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "superellipse", "m": 0.5}], "size": {"fixed": 1}}})j", "exponent m must be >= 1"},
+  };
+  std::set<std::string> distinct;
+  for (const Bad& b : cases) {
+    const std::string err = error_of(b.text);
+    EXPECT_NE(err, "") << b.name << ": accepted";
+    EXPECT_NE(err.find(b.must_contain), std::string::npos) << b.name << ": got '" << err << "'";
+    EXPECT_EQ(err.find('\n'), std::string::npos) << b.name << ": message must be one line";
+    distinct.insert(err);
+  }
+  EXPECT_GE(distinct.size(), 15u);
+}
+
+TEST(SceneErrors, TheIssueExampleSceneIsAccepted) {
+  const std::string text = R"j({
+    "domain": {"wkt": "POLYGON((0 0,100 0,100 100,0 100,0 0),(40 40,60 40,60 60,40 60,40 40))"},
+    "particles": {
+      "shapes": [{"type": "regular", "vertices": 6, "fraction": 1.0}],
+      "size": {"distribution": "uniform", "min": 1.0, "max": 1.2},
+      "rotation": {"distribution": "uniform", "min": 0, "max": 360}
+    },
+    "method": "closed", "kernel": "filtered", "seed": 1, "max_particles": 1000000
+  })j";
+  const Scene s = parse_scene(text, "x.json", "");
+  ASSERT_EQ(s.domain.regions.size(), 1u);
+  EXPECT_EQ(s.domain.regions[0].holes.size(), 1u);
+  EXPECT_NEAR(s.domain.area(), 10000 - 400, 1e-9);
+  EXPECT_EQ(s.params.kernel, Kernel_mode::filtered);
+  EXPECT_EQ(s.params.max_particles, 1000000);
+}
