@@ -154,6 +154,7 @@ BENCHMARK(BM_gjk);
 BENCHMARK_TEMPLATE(BM_contact_sat, Fast_kernel);
 BENCHMARK_TEMPLATE(BM_contact_sat, Filtered_kernel);
 BENCHMARK_TEMPLATE(BM_contact_sat, Exact_kernel);
-BENCHMARK_TEMPLATE(BM_cgal_do_intersect, Filtered_kernel);
+// Epick is not benchmarked: CGAL::do_intersect(Polygon_2) throws Precondition_exception
+// on these inputs with inexact constructions (CGAL-NOTES; reproduced here).
 BENCHMARK_TEMPLATE(BM_cgal_do_intersect, Exact_kernel);
 BENCHMARK_MAIN();

@@ -261,7 +261,8 @@ class Closed_packer {
   // into them. Nudge it away from all of them (the sum of the unit directions from their
   // references, a wall's inner normal), 4 ulp * 2^k of the coordinate magnitude, until
   // none overlaps. d or e == -2: no element.
-  bool repair(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+  // Unit direction away from the touched elements (0 if they cancel).
+  Vec2 away(Vec2 c, int d, int e, int wall) const {
     Vec2 u = Vec2{0, 0};
     for (int el : {d, e}) {
       if (el == -2) continue;
@@ -274,8 +275,12 @@ class Closed_packer {
       u = u + (1.0 / norm(t)) * Vec2{-t.y, t.x};
     }
     const double lu = norm(u);
-    if (!(lu > 0)) return false;
-    u = (1.0 / lu) * u;
+    return lu > 0 ? (1.0 / lu) * u : Vec2{0, 0};
+  }
+
+  bool repair(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+    const Vec2 u = away(c, d, e, wall);
+    if (u == Vec2{0, 0}) return false;
     const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius});
     for (int k = 0; k < tol::repair_max_steps; ++k) {
       const double step = std::ldexp(4 * DBL_EPSILON * mag, k);
@@ -338,6 +343,10 @@ class Closed_packer {
   // the exact touching position: it is repaired once by a nudge, then re-certified.
   // Returns false if the particle is outside; m_over lists overlapped particles.
   bool certify(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+    // Fast mode cannot afford exact checks against d and e; it keeps a slop instead, a
+    // fixed nudge away from them (Box2D's linear slop in spirit), so rounding rarely
+    // leaves a placed particle inside its neighbours.
+    if (fast) c = c + tol::fast_slop * std::max({std::fabs(c.x), std::fabs(c.y), cand.radius}) * away(c, d, e, wall);
     for (int pass = 0;; ++pass) {
       instance(cand, c, m_tmp);
       const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
@@ -386,7 +395,9 @@ class Closed_packer {
   }
 
   bool start_front();
-  bool place_first(Candidate& cand, Vec2 c);
+  /// Places one of the initial particles at c; `touching` (or -2) is the particle it
+  /// touches by construction.
+  bool place_first(Candidate& cand, Vec2 c, int touching = -2);
 
   const Domain& m_dom;
   const Pack_params& m_p;
@@ -410,11 +421,11 @@ class Closed_packer {
 };
 
 template <class K>
-bool Closed_packer<K>::place_first(Candidate& cand, Vec2 c) {
+bool Closed_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
   instance(cand, c, m_tmp);
   const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
   if (domain_side(m_dom, c) <= 0 || !contained(v, c, cand.radius)) return false;
-  overlapped(v, c, cand.radius, -2, -2, m_over);
+  overlapped(v, c, cand.radius, touching, -2, m_over);
   if (!m_over.empty()) return false;
   if (!m_ib_pieces.empty())
     for (const Ring& r : m_ib_pieces)
@@ -495,7 +506,7 @@ bool Closed_packer<K>::start_front() {
                                          cand.view(), m_out.particles.center[0], dir, m_scratch);
       if (!pc) continue;
       Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
-      if (!place_first(cand, q) && !fast && repair(cand, q, 0, 0)) place_first(cand, q);
+      if (!place_first(cand, q, 0) && !fast && repair(cand, q, 0, 0)) place_first(cand, q, 0);
     }
     if (m_out.particles.count() < 2) return false;
     const int n1 = new_node(0), n2 = new_node(1);

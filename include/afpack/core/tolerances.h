@@ -15,6 +15,10 @@ constexpr int fit_max_steps = 80;
 constexpr int fit_max_lines = 4;
 /// Rounding repair: nudges of 4 ulp * 2^k of the coordinates' magnitude, k < this.
 constexpr int repair_max_steps = 24;
+/// Fast mode only: every placed particle is moved this far (relative to its coordinate
+/// magnitude) away from the two elements it touches, so that double rounding of the
+/// touching position rarely makes it overlap them. 64 eps ~ 1.4e-14.
+constexpr double fast_slop = 64 * 2.220446049250313e-16;
 /// Front window (nodes each way) searched for an overlapped particle to apply the
 /// Feng-Han-Owen front update (Fig. 9). Overlaps farther away close the segment.
 constexpr int front_window = 64;
