@@ -1,8 +1,8 @@
 // The packers instantiated for the 'filtered' mode (Filtered_kernel).
 #include "afpack/geometry/kernels.h"
-#include "closed_form_impl.h"
+#include "advancing_front_impl.h"
 #include "pack_dispatch.h"
 
 namespace afpack::detail {
-Packing pack_filtered(const Domain& d, const Pack_params& p) { return Closed_packer<Filtered_kernel>(d, p).run(); }
+Packing pack_filtered(const Domain& d, const Pack_params& p) { return Front_packer<Filtered_kernel>(d, p).run(); }
 }  // namespace afpack::detail

@@ -4,7 +4,7 @@
 namespace afpack {
 
 Packing pack(const Domain& d, const Pack_params& p) {
-  if (p.method != "closed") throw Input_error("method: '" + p.method + "' is not implemented yet (use 'closed')");
+  if (p.method != "closed" && p.method != "open") throw Input_error("method: must be 'closed' or 'open'");
   switch (p.kernel) {
     case Kernel_mode::fast: return detail::pack_fast(d, p);
     case Kernel_mode::filtered: return detail::pack_filtered(d, p);

@@ -300,7 +300,8 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   }
   Scene sc;
   sc.path = source;
-  Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary"});
+  Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
+                             "gravity", "lifting_fix"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");
@@ -364,6 +365,13 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
                           std::to_string(p.ib_hole));
     }
   }
+  if (o.has("gravity")) {
+    const Vec2 g = o.point("gravity");
+    const double l = std::sqrt(g.x * g.x + g.y * g.y);
+    if (!(l > 0)) throw Input_error(source + ": gravity: must be a non-zero vector [gx, gy]");
+    p.gravity = {g.x / l, g.y / l};
+  }
+  p.lifting_fix = o.boolean("lifting_fix", true);
   if (o.has("boundary")) {
     Obj b = o.sub("boundary", {"lambda_l", "lambda_u", "grow_to_touch"});
     p.lambda_l = b.has("lambda_l") ? b.positive("lambda_l") : 0;
@@ -373,7 +381,6 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     const double hi = p.lambda_u > 0 ? p.lambda_u : p.particles.size.max;
     if (lo > hi) throw Input_error(source + ": boundary: lambda_l must not exceed lambda_u");
   }
-  if (p.method == "open") throw Input_error(source + ": method: \"open\" is not implemented yet (issue 4); use \"closed\"");
   return sc;
 }
 

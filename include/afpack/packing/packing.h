@@ -14,7 +14,7 @@ namespace afpack {
 struct Pack_params {
   Particle_params particles;
   Kernel_mode kernel = Kernel_mode::filtered;
-  std::string method = "closed";
+  std::string method = "closed";  ///< "closed" (Alg. 6) or "open" (Alg. 7)
   std::uint64_t seed = 1;
   long max_particles = 1000000;
   /// Initial front (Xia §3.2): "auto" = conform to hole `ib_hole` if the domain has
@@ -29,6 +29,12 @@ struct Pack_params {
   /// Alg. 4, branch d1 > 0: grow a particle near the boundary up to lambda_u so that it
   /// touches the boundary (as the paper). Off: only shrink overlapping particles.
   bool grow_to_boundary = true;
+  /// Open form: gravity direction (unit), "bottom" is where it points.
+  Vec2 gravity{0, -1};
+  /// Open form: fit a particle that touches one wall and crosses another by Alg. 4
+  /// (Eq. 19), the fix of the one-sided lifting (Fig. 14-15). Off: re-place it against
+  /// its neighbour and the crossed wall, as without the fix.
+  bool lifting_fix = true;
 };
 
 /// Placed particles, stored flat (no per-particle allocation).
@@ -66,6 +72,7 @@ struct Pack_stats {
 struct Packing {
   Particle_set particles;
   Pack_stats stats;
+  std::vector<std::pair<long, long>> front_length;  ///< (particles placed, front nodes) samples
 };
 
 /// Throws Input_error for parameters the domain cannot satisfy (e.g. an IB hole index

@@ -1,11 +1,17 @@
-// The closed form of the advancing front (Xia §3, Alg. 6), templated on the kernel.
-// Included only by packing/instantiate_<mode>.cpp.
+// The advancing front, closed form (Xia §3, Alg. 6) and open form (§4, Alg. 7),
+// templated on the kernel. Included only by packing/instantiate_<mode>.cpp.
 //
-// Front: a cyclic doubly linked list of nodes; each node is a particle or the interior
-// boundary P0 (a compound of convex pieces). New particles go on the right of each
-// oriented front segment (d -> e); the filled region is on the left.
+// Front: cyclic doubly linked lists of nodes; a node is a particle, the interior
+// boundary P0 (a compound of convex pieces) or a boundary segment (a wall). New
+// particles go on the right of each oriented front segment (d -> e); the filled region
+// is on the left. The closed form starts from three particles or a ring around P0 and
+// walks the front (§3.3); the open form starts from the outer ring's walls and always
+// takes the lowest segment along gravity next, which fills layer by layer from the
+// lowest corner (Alg. 7) in any domain.
 #pragma once
 #include <algorithm>
+#include <array>
+#include <queue>
 #include <cstdio>
 #include <cstdlib>
 #include <chrono>
@@ -27,9 +33,9 @@
 namespace afpack::detail {
 
 template <class K>
-class Closed_packer {
+class Front_packer {
  public:
-  Closed_packer(const Domain& dom, const Pack_params& p) : m_dom(dom), m_p(p), m_src(p.particles, p.seed) {}
+  Front_packer(const Domain& dom, const Pack_params& p) : m_dom(dom), m_p(p), m_src(p.particles, p.seed) {}
 
   Packing run();
 
@@ -38,20 +44,35 @@ class Closed_packer {
   static constexpr bool fast = std::is_same<K, CGAL::Simple_cartesian<double>>::value;
 
   struct Node {
-    int elem;  // >= 0: particle id; -1: the interior boundary P0
+    int elem;  // >= 0: particle id; -1: the interior boundary P0; <= -10: wall -10 - s
     int next, prev;
     bool dead;
+    bool alive = true;       // still on the front
+    unsigned version = 0;    // bumped when the segment (this, next) changes (open form heap)
   };
+  static int wall_elem(int s) { return -10 - s; }
+  static int wall_of(int elem) { return elem <= -10 ? -10 - elem : -1; }
   enum class Fit { ok, reject };
 
   // ---- elements -------------------------------------------------------------------
   void pieces(int elem, std::vector<Element>& out) const {
     out.clear();
     if (elem >= 0) out.push_back(Element::polygon(m_out.particles.poly(elem), m_out.particles.center[elem]));
+    else if (elem <= -10) out.push_back(Element::segment(m_seg_pts[wall_of(elem)].data()));
     else
       for (const Ring& r : m_ib_pieces) out.push_back(Element::polygon({r.data(), (int)r.size()}, m_ib_ref));
   }
-  Vec2 ref(int elem) const { return elem >= 0 ? m_out.particles.center[elem] : m_ib_ref; }
+  // Reference point of el for the side rule against `other` (a wall: its point nearest
+  // to other's reference; two walls: the wall's midpoint), as place() defines it.
+  Vec2 ref(int el, int other = -2) const {
+    if (el >= 0) return m_out.particles.center[el];
+    if (el == -1) return m_ib_ref;
+    const auto& w = m_seg_pts[wall_of(el)];
+    if (other == -2 || other <= -10) return 0.5 * (w[0] + w[1]);
+    const Vec2 o = ref(other), t = w[1] - w[0];
+    const double u = std::clamp(dot(o - w[0], t) / norm2(t), 0.0, 1.0);
+    return w[0] + u * t;
+  }
 
   // ---- Alg. 3 over compound elements: best admissible point over piece pairs --------
   bool place_on(int d, int e, const Candidate& cand, Vec2& c) {
@@ -60,7 +81,7 @@ class Closed_packer {
     ++m_out.stats.attempts;
     bool found = false;
     double best = 0;
-    const Vec2 rd = ref(d), dir = ref(e) - rd;
+    const Vec2 rd = ref(d, e), dir = ref(e, d) - rd;
     for (const Element& a : m_pd)
       for (const Element& b : m_pe) {
         const auto pc = place<K>(a, b, cand.view(), m_scratch);
@@ -188,9 +209,11 @@ class Closed_packer {
     return Fit::ok;
   }
 
-  // Segments of P0's ring when P0 is d or e: the particle touches them by construction,
-  // so they are neither fitted against nor, up to rounding, a containment failure.
+  // Walls that are d or e, and P0's ring when P0 is d or e: the particle touches them by
+  // construction, so they are neither fitted against nor, up to rounding, a containment
+  // failure.
   bool touches_by_construction(int s, int d, int e) const {
+    if (s == wall_of(d) || s == wall_of(e)) return true;
     return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
   }
 
@@ -225,6 +248,9 @@ class Closed_packer {
         }
       }
       if (target < 0 || (!crossing && round > 0)) return Fit::ok;
+      // Without the lifting fix (Fig. 14A), a particle set on one wall that crosses
+      // another is not fitted (Eq. 19) but re-placed against its neighbour and that wall.
+      if (crossing && !m_p.lifting_fix && (d <= -10 || e <= -10)) return Fit::reject;
       if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper) == Fit::reject)
         return Fit::reject;
       instance(cand, c, m_tmp);
@@ -261,19 +287,24 @@ class Closed_packer {
   // into them. Nudge it away from all of them (the sum of the unit directions from their
   // references, a wall's inner normal), 4 ulp * 2^k of the coordinate magnitude, until
   // none overlaps. d or e == -2: no element.
+  Vec2 inner_normal(int s) const {
+    const Vec2 t = m_segs[s].b - m_segs[s].a;
+    return (1.0 / norm(t)) * Vec2{-t.y, t.x};
+  }
   // Unit direction away from the touched elements (0 if they cancel).
   Vec2 away(Vec2 c, int d, int e, int wall) const {
     Vec2 u = Vec2{0, 0};
     for (int el : {d, e}) {
       if (el == -2) continue;
+      if (el <= -10) {
+        if (wall_of(el) != wall) u = u + inner_normal(wall_of(el));
+        continue;
+      }
       const Vec2 w = c - ref(el);
       const double l = norm(w);
       if (l > 0) u = u + (1.0 / l) * w;
     }
-    if (wall >= 0) {
-      const Vec2 t = m_segs[wall].b - m_segs[wall].a;
-      u = u + (1.0 / norm(t)) * Vec2{-t.y, t.x};
-    }
+    if (wall >= 0) u = u + inner_normal(wall);
     const double lu = norm(u);
     return lu > 0 ? (1.0 / lu) * u : Vec2{0, 0};
   }
@@ -290,6 +321,10 @@ class Closed_packer {
       bool bad = wall >= 0 && crosses(v, wall);
       for (int el : {d, e}) {
         if (el == -2 || bad) continue;
+        if (el <= -10) {
+          bad = crosses(v, wall_of(el));
+          continue;
+        }
         pieces(el, m_pd);
         for (const Element& x : m_pd) {
           if (!fast) ++m_out.stats.exact_handoffs;
@@ -315,11 +350,12 @@ class Closed_packer {
     std::vector<std::pair<double, int>> order;
     for (int s : m_walls) order.push_back({line_distance({m_tmp.data(), (int)m_tmp.size()}, s), s});
     std::sort(order.begin(), order.end());
-    const Vec2 rd = ref(d), re = ref(e);
+    const Vec2 rd = ref(d, e), re = ref(e, d);
     for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
       const int w = order[k].second;
       const Vec2 two[2] = {m_segs[w].a, m_segs[w].b};
       for (int el : {d, e}) {
+        if (el <= -10 || wall_of(el) == w) continue;  // against particles (or P0) only
         pieces(el, m_pd);
         for (const Element& x : m_pd)
           for (int flip = 0; flip < 2; ++flip) {
@@ -382,9 +418,24 @@ class Closed_packer {
     m_nodes[b].prev = a;
   }
   void remove_between(int a, int b) {  // drop nodes strictly between a and b
-    for (int k = m_nodes[a].next; k != b; k = m_nodes[k].next) --m_front_size;
+    for (int k = m_nodes[a].next; k != b; k = m_nodes[k].next) {
+      --m_front_size;
+      m_nodes[k].alive = false;
+    }
     link(a, b);
     m_nodes[a].dead = false;
+  }
+  // Front length over time (for the lifting-fix figure): every `stride` accepted
+  // particles; when 1024 samples are held, every other one is dropped, stride doubles.
+  void record_front() {
+    if (m_out.particles.count() % m_front_stride) return;
+    m_out.front_length.push_back({static_cast<long>(m_out.particles.count()), m_front_size});
+    if (m_out.front_length.size() >= 1024) {
+      std::vector<std::pair<long, long>> half;
+      for (std::size_t i = 1; i < m_out.front_length.size(); i += 2) half.push_back(m_out.front_length[i]);
+      m_out.front_length.swap(half);
+      m_front_stride *= 2;
+    }
   }
   void accept(const Candidate& cand, Vec2 c, bool fitted) {
     const int id = static_cast<int>(m_out.particles.count());
@@ -395,6 +446,9 @@ class Closed_packer {
   }
 
   bool start_front();
+  void start_open_front();
+  int next_segment();    // the next front segment's first node, or -1 when done
+  void schedule(int node);  // (re)queue the segment (node, next) after it changed
   /// Places one of the initial particles at c; `touching` (or -2) is the particle it
   /// touches by construction.
   bool place_first(Candidate& cand, Vec2 c, int touching = -2);
@@ -408,6 +462,7 @@ class Closed_packer {
   std::vector<Vec2> m_tmp;
   std::vector<int> m_segs_near, m_walls, m_over;
   std::vector<Boundary_segment> m_segs;
+  std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
   Segment_grid m_seg_grid;
   Particle_grid m_grid;
   double m_rmax = 0;
@@ -416,12 +471,25 @@ class Closed_packer {
   Vec2 m_c0;          // Eq. 17 centre
   double m_r_eb = 0;  // Eq. 17 inscribed radius about m_c0
   std::vector<Node> m_nodes;
-  int m_front_size = 0, m_cursor = -1;
+  int m_front_size = 0, m_cursor = -1, m_consecutive_dead = 0;
+  long m_front_stride = 16;
+  bool m_open = false;
+  struct Heap_entry {
+    double height, across;
+    int node;
+    unsigned version;
+    bool operator<(const Heap_entry& o) const {  // std::priority_queue is a max-heap
+      if (height != o.height) return height > o.height;
+      if (across != o.across) return across > o.across;
+      return node > o.node;
+    }
+  };
+  std::priority_queue<Heap_entry> m_heap;
   const bool m_trace = std::getenv("AFPACK_TRACE") != nullptr;  // front-update log on stderr
 };
 
 template <class K>
-bool Closed_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
+bool Front_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
   instance(cand, c, m_tmp);
   const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
   if (domain_side(m_dom, c) <= 0 || !contained(v, c, cand.radius)) return false;
@@ -435,7 +503,7 @@ bool Closed_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
 }
 
 template <class K>
-bool Closed_packer<K>::start_front() {
+bool Front_packer<K>::start_front() {
   Candidate cand;
   const std::string& mode = m_p.initial_front;
   const bool has_holes = [&] {
@@ -529,34 +597,96 @@ bool Closed_packer<K>::start_front() {
 }
 
 template <class K>
-Packing Closed_packer<K>::run() {
+int Front_packer<K>::next_segment() {
+  if (m_front_size < 2) return -1;
+  if (!m_open) {  // closed form: walk the loop; done when a whole lap found nothing alive
+    while (m_nodes[m_cursor].dead) {
+      if (++m_consecutive_dead > m_front_size) return -1;
+      m_cursor = m_nodes[m_cursor].next;
+    }
+    return m_cursor;
+  }
+  while (!m_heap.empty()) {  // open form: the lowest live segment
+    const Heap_entry h = m_heap.top();
+    m_heap.pop();
+    const Node& nd = m_nodes[h.node];
+    if (nd.alive && !nd.dead && nd.version == h.version) return h.node;
+  }
+  return -1;
+}
+
+template <class K>
+void Front_packer<K>::schedule(int node) {
+  if (!m_open) return;
+  Node& nd = m_nodes[node];
+  ++nd.version;
+  // Height of a segment: the lower of its two reference points along gravity; ties go
+  // to the smaller coordinate across gravity, then to the older node.
+  const int d = nd.elem, e = m_nodes[nd.next].elem;
+  const Vec2 a = ref(d, e), b = ref(e, d);
+  const Vec2 g = m_p.gravity, across{-g.y, g.x};
+  const double ha = -dot(a, g), hb = -dot(b, g);
+  const Vec2 low = ha <= hb ? a : b;
+  m_heap.push({std::min(ha, hb), dot(low, across), node, nd.version});
+}
+
+template <class K>
+void Front_packer<K>::start_open_front() {
+  // Each outer ring, reversed, is a loop of walls with the domain on its right.
+  for (std::size_t g = 0; g < m_dom.regions.size(); ++g) {
+    std::vector<int> walls;
+    for (std::size_t s = 0; s < m_segs.size(); ++s)
+      if (m_segs[s].region == (int)g && m_segs[s].ring == 0) walls.push_back(static_cast<int>(s));
+    std::vector<int> nodes;
+    for (auto it = walls.rbegin(); it != walls.rend(); ++it) nodes.push_back(new_node(wall_elem(*it)));
+    for (std::size_t k = 0; k < nodes.size(); ++k) link(nodes[k], nodes[(k + 1) % nodes.size()]);
+    m_front_size += static_cast<int>(nodes.size());
+    for (int n : nodes) schedule(n);
+  }
+  m_r_eb = 0;  // no Eq. 18 shortcut: the walls are the front
+}
+
+template <class K>
+Packing Front_packer<K>::run() {
   const auto t0 = std::chrono::steady_clock::now();
   m_segs = m_dom.segments();
+  for (const auto& b : m_segs) m_seg_pts.push_back({b.a, b.b});
   Vec2 lo, hi;
   m_dom.bbox(lo, hi);
   const double rmax = m_src.max_radius();
   std::vector<std::pair<Vec2, Vec2>> sp;
-  for (const auto& s : m_segs) sp.push_back({s.a, s.b});
+  for (const auto& b : m_segs) sp.push_back({b.a, b.b});
   m_seg_grid.init(lo, hi, 2 * rmax, sp);
   m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
   m_out.particles.first.push_back(0);
+  m_open = m_p.method == "open";
 
-  if (m_p.max_particles > 0 && start_front()) {
+  bool started = false;
+  if (m_p.max_particles > 0) {
+    if (m_open) {
+      start_open_front();
+      started = true;
+    } else {
+      started = start_front();
+    }
+  }
+  if (started) {
     Candidate cand;
     m_src.next(cand);
-    int failures = 0, consecutive_dead = 0;
+    int failures = 0;
     const long cap = 64 * m_p.max_particles + 100000;
     for (long it = 0; (long)m_out.particles.count() < m_p.max_particles; ++it) {
       if (it > cap) { m_out.stats.iteration_cap = true; break; }
-      if (m_front_size < 2 || consecutive_dead > m_front_size) break;
-      Node& nd = m_nodes[m_cursor];
-      const int d = nd.elem, e_node = nd.next, e = m_nodes[e_node].elem;
-      if (nd.dead) { m_cursor = e_node; ++consecutive_dead; continue; }
+      const int dn = next_segment();
+      if (dn < 0) break;
+      const int d = m_nodes[dn].elem, e_node = m_nodes[dn].next, e = m_nodes[e_node].elem;
       auto close_segment = [&] {
-        m_nodes[m_cursor].dead = true;
+        m_nodes[dn].dead = true;
         ++m_out.stats.dead_segments;
-        m_cursor = e_node;
-        ++consecutive_dead;
+        if (!m_open) {
+          m_cursor = e_node;
+          ++m_consecutive_dead;
+        }
         if (++failures >= tol::candidate_max_failures) {
           m_src.next(cand);
           ++m_out.stats.resampled;
@@ -582,20 +712,24 @@ Packing Closed_packer<K>::run() {
         m_over.clear();
       }
       if (m_over.empty()) {  // accept (Fig. 9A)
-        fitted = fitted || d == -1 || e == -1;  // touches the interior boundary P0
+        fitted = fitted || d < 0 || e < 0;  // touches P0 or a wall by construction
         instance(cand, c, m_tmp);
         accept(cand, c, fitted);
         const int n = new_node(static_cast<int>(m_out.particles.count()) - 1);
-        link(m_cursor, n);
+        link(dn, n);
         link(n, e_node);
         ++m_front_size;
-        m_nodes[m_cursor].dead = false;
-        // §3.2.2: while P0 is on the front, keep placing against it so the ring around the
-        // interior boundary closes first (d -> n -> P0: next is n -> P0; P0 -> n: P0 -> n).
-        // Otherwise move on along the front (§3.3: after P1 -> P2, the segment P2 -> P3).
-        m_cursor = e == -1 ? n : (d == -1 ? m_cursor : e_node);
-        consecutive_dead = 0;
+        m_nodes[dn].dead = false;
+        schedule(dn);
+        schedule(n);
+        // Closed form, §3.2.2: while P0 is on the front, keep placing against it so the
+        // ring around the interior boundary closes first (d -> n -> P0: next n -> P0;
+        // P0 -> n: P0 -> n). Otherwise move on along the front (§3.3: after P1 -> P2,
+        // the segment P2 -> P3).
+        m_cursor = e == -1 ? n : (d == -1 ? dn : e_node);
+        m_consecutive_dead = 0;
         failures = 0;
+        record_front();
         m_src.next(cand);
         continue;
       }
@@ -610,29 +744,26 @@ Packing Closed_packer<K>::run() {
       const int window = std::min(tol::front_window, (m_front_size - 2) / 2);
       {
         int k = m_nodes[e_node].next;
-        for (int s = 0; s < window; ++s, k = m_nodes[k].next)
+        for (int i = 0; i < window && k != dn; ++i, k = m_nodes[k].next)
           if (hit(k)) { after = k; break; }
-        k = m_nodes[m_cursor].prev;
-        for (int s = 0; s < window; ++s, k = m_nodes[k].prev)
+        k = m_nodes[dn].prev;
+        for (int i = 0; i < window && k != e_node; ++i, k = m_nodes[k].prev)
           if (hit(k)) { before = k; break; }
       }
       if (m_trace) {
         std::fprintf(stderr, "overlap d=%d e=%d front=%d over:", d, e, m_front_size);
         for (int j : m_over) std::fprintf(stderr, " %d", j);
-        std::fprintf(stderr, " after=%d before=%d\n", after >= 0 ? m_nodes[after].elem : -9, before >= 0 ? m_nodes[before].elem : -9);
+        std::fprintf(stderr, " after=%d before=%d\n", after >= 0 ? m_nodes[after].elem : -9,
+                     before >= 0 ? m_nodes[before].elem : -9);
       }
       if (after < 0 && before < 0) { close_segment(); continue; }
       ++m_out.stats.front_updates;
-      consecutive_dead = 0;
-      if (after >= 0 && before >= 0) {  // 9D: segment before -> after
-        remove_between(before, after);
-        m_cursor = before;
-      } else if (after >= 0) {  // 9B: segment d -> after
-        remove_between(m_cursor, after);
-      } else {  // 9C: segment before -> e
-        remove_between(before, e_node);
-        m_cursor = before;
-      }
+      m_consecutive_dead = 0;
+      const int from = before >= 0 ? before : dn;  // 9C/9D start before d; 9B at d
+      const int to = after >= 0 ? after : e_node;  // 9B/9D end after e; 9C at e
+      remove_between(from, to);
+      schedule(from);
+      m_cursor = from;
     }
   }
   m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
