@@ -248,9 +248,10 @@ class Front_packer {
         }
       }
       if (target < 0 || (!crossing && round > 0)) return Fit::ok;
-      // Without the lifting fix (Fig. 14A), a particle set on one wall that crosses
-      // another is not fitted (Eq. 19) but re-placed against its neighbour and that wall.
-      if (crossing && !m_p.lifting_fix && (d <= -10 || e <= -10)) return Fit::reject;
+      // Without the lifting fix (Fig. 14A) the open form behaves as the earlier AFA: a
+      // particle crossing a wall of the front is not fitted (Eq. 19, Alg. 4) but re-placed
+      // against its neighbour and that wall, which lifts the ends of the layers.
+      if (crossing && m_open && !m_p.lifting_fix && m_segs[target].ring == 0) return Fit::reject;
       if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper) == Fit::reject)
         return Fit::reject;
       instance(cand, c, m_tmp);
@@ -366,6 +367,8 @@ class Front_packer {
             if (cross(re - rd, q - rd) >= 0) continue;  // not on the front's empty side
             if (certify(cand, q, el, -2, w) && m_over.empty()) {
               c = q;
+              m_fb_el = el;
+              m_fb_wall = w;
               return true;
             }
           }
@@ -445,6 +448,42 @@ class Front_packer {
     m_rmax = std::max(m_rmax, cand.radius);
   }
 
+  // Only walls strictly between front nodes a and b: a bridge may cover walls (the
+  // bottom wall at the end of the first layer), never particles still on the front.
+  bool only_walls_between(int a, int b) const {
+    for (int k = m_nodes[a].next; k != b; k = m_nodes[k].next)
+      if (m_nodes[k].elem > -10) return false;
+    return true;
+  }
+  // After wall_fallback: if its wall is on the front near the segment (dn, en), set
+  // (a, b) to the front nodes the new particle goes between (it touches m_fb_el and the
+  // wall, so the nodes between those two are covered). False if the wall is not near.
+  bool bridge_wall(int dn, int en, int& a, int& b) {
+    const int we = wall_elem(m_fb_wall);
+    const int el_node = m_fb_el == m_nodes[dn].elem ? dn : en;
+    int k = dn;
+    for (int i = 0; i <= tol::front_window && m_nodes[k].alive; ++i, k = m_nodes[k].prev) {
+      if (m_nodes[k].elem == we) {  // wall before the segment: wall -> n -> el
+        if (k == el_node || !only_walls_between(k, el_node)) return false;
+        a = k;
+        b = el_node;
+        return true;
+      }
+      if (m_nodes[k].prev == en) break;
+    }
+    k = en;
+    for (int i = 0; i <= tol::front_window && m_nodes[k].alive; ++i, k = m_nodes[k].next) {
+      if (m_nodes[k].elem == we) {  // wall after the segment: el -> n -> wall
+        if (k == el_node || !only_walls_between(el_node, k)) return false;
+        a = el_node;
+        b = k;
+        return true;
+      }
+      if (m_nodes[k].next == dn) break;
+    }
+    return false;
+  }
+
   bool start_front();
   void start_open_front();
   int next_segment();    // the next front segment's first node, or -1 when done
@@ -485,6 +524,8 @@ class Front_packer {
     }
   };
   std::priority_queue<Heap_entry> m_heap;
+  int m_fb_el = -2, m_fb_wall = -1;  // what the last wall_fallback placed against
+  int m_layer_wall = -2;             // open form, layers: the first layer's wall element (-2: none)
   const bool m_trace = std::getenv("AFPACK_TRACE") != nullptr;  // front-update log on stderr
 };
 
@@ -599,7 +640,7 @@ bool Front_packer<K>::start_front() {
 template <class K>
 int Front_packer<K>::next_segment() {
   if (m_front_size < 2) return -1;
-  if (!m_open) {  // closed form: walk the loop; done when a whole lap found nothing alive
+  if (!m_open || m_p.open_order != "lowest") {  // walk the loop; done after a dead lap
     while (m_nodes[m_cursor].dead) {
       if (++m_consecutive_dead > m_front_size) return -1;
       m_cursor = m_nodes[m_cursor].next;
@@ -617,7 +658,7 @@ int Front_packer<K>::next_segment() {
 
 template <class K>
 void Front_packer<K>::schedule(int node) {
-  if (!m_open) return;
+  if (!m_open || m_p.open_order != "lowest") return;
   Node& nd = m_nodes[node];
   ++nd.version;
   // Height of a segment: the lower of its two reference points along gravity; ties go
@@ -641,7 +682,28 @@ void Front_packer<K>::start_open_front() {
     for (auto it = walls.rbegin(); it != walls.rend(); ++it) nodes.push_back(new_node(wall_elem(*it)));
     for (std::size_t k = 0; k < nodes.size(); ++k) link(nodes[k], nodes[(k + 1) % nodes.size()]);
     m_front_size += static_cast<int>(nodes.size());
-    for (int n : nodes) schedule(n);
+    if (m_p.open_order == "lowest") {
+      for (int n : nodes) schedule(n);
+      continue;
+    }
+    // Layers (Alg. 7): only the corner at the lowest vertex along gravity is open; the
+    // first layer runs along the wall leaving it (Fig. 4C, then Fig. 4B).
+    if (g != 0) {  // one region is packed in layers; others take the lowest-first order
+      for (int n : nodes) schedule(n);
+      continue;
+    }
+    int best = nodes[0];
+    double bh = HUGE_VAL, ba = HUGE_VAL;
+    const Vec2 gv = m_p.gravity, across{-gv.y, gv.x};
+    for (int n : nodes) {
+      // Segment (n, next): walls s_k -> s_{k-1} meet at the start of s_k.
+      const Vec2 v = m_seg_pts[wall_of(m_nodes[n].elem)][0];
+      const double h = -dot(v, gv), t = dot(v, across);
+      if (h < bh || (h == bh && t < ba)) { bh = h; ba = t; best = n; }
+    }
+    for (int n : nodes) m_nodes[n].dead = n != best;
+    m_cursor = best;
+    m_layer_wall = m_nodes[best].elem;
   }
   m_r_eb = 0;  // no Eq. 18 shortcut: the walls are the front
 }
@@ -681,12 +743,11 @@ Packing Front_packer<K>::run() {
       if (dn < 0) break;
       const int d = m_nodes[dn].elem, e_node = m_nodes[dn].next, e = m_nodes[e_node].elem;
       auto close_segment = [&] {
+        if (m_trace) std::fprintf(stderr, "dead d=%d e=%d front=%d\n", d, e, m_front_size);
         m_nodes[dn].dead = true;
         ++m_out.stats.dead_segments;
-        if (!m_open) {
-          m_cursor = e_node;
-          ++m_consecutive_dead;
-        }
+        m_cursor = e_node;
+        ++m_consecutive_dead;
         if (++failures >= tol::candidate_max_failures) {
           m_src.next(cand);
           ++m_out.stats.resampled;
@@ -701,8 +762,10 @@ Packing Front_packer<K>::run() {
       bool ok = treat_boundary(d, e, cand, c, fitted) == Fit::ok;
       if (!ok) ++m_out.stats.boundary_rejects;
       ok = ok && certify(cand, c, d, e);
+      bool fallback = false;
       if (!ok) {
         cand.resize(size0);
+        fallback = true;
         if (!wall_fallback(d, e, cand, c_placed, c)) {
           close_segment();
           continue;
@@ -716,17 +779,34 @@ Packing Front_packer<K>::run() {
         instance(cand, c, m_tmp);
         accept(cand, c, fitted);
         const int n = new_node(static_cast<int>(m_out.particles.count()) - 1);
-        link(dn, n);
-        link(n, e_node);
+        // Normally n goes between d and e. A particle placed against a front particle and
+        // a wall that is itself on the front bridges them: the nodes between go (as in
+        // Fig. 9), e.g. at the end of the open form's first layer B_r -> B_b -> P_i
+        // becomes B_r -> n -> P_i.
+        int a = dn, b = e_node;
+        const bool bridged = fallback && bridge_wall(dn, e_node, a, b);
+        if (m_trace)
+          std::fprintf(stderr, "accept %d on d=%d e=%d between %d %d%s at (%g, %g)\n", m_nodes[n].elem, d, e,
+                       m_nodes[a].elem, m_nodes[b].elem, fallback ? " (wall fallback)" : "", c.x, c.y);
+        remove_between(a, b);
+        link(a, n);
+        link(n, b);
         ++m_front_size;
-        m_nodes[dn].dead = false;
-        schedule(dn);
+        m_nodes[a].dead = false;
+        schedule(a);
         schedule(n);
-        // Closed form, §3.2.2: while P0 is on the front, keep placing against it so the
-        // ring around the interior boundary closes first (d -> n -> P0: next n -> P0;
-        // P0 -> n: P0 -> n). Otherwise move on along the front (§3.3: after P1 -> P2,
-        // the segment P2 -> P3).
-        m_cursor = e == -1 ? n : (d == -1 ? dn : e_node);
+        if (m_open) {
+          // Layers (Alg. 7): stay on the first layer's wall while it takes particles,
+          // then walk the front.
+          if (bridged || d != m_layer_wall) m_layer_wall = -2;
+          m_cursor = m_layer_wall <= -10 && d == m_layer_wall ? dn : (fallback ? n : b);
+        } else {
+          // Closed form, §3.2.2: while P0 is on the front, keep placing against it so the
+          // ring around the interior boundary closes first (d -> n -> P0: next n -> P0;
+          // P0 -> n: P0 -> n). Otherwise move on along the front (§3.3: after P1 -> P2,
+          // the segment P2 -> P3).
+          m_cursor = e == -1 ? n : (d == -1 ? dn : (fallback ? n : b));
+        }
         m_consecutive_dead = 0;
         failures = 0;
         record_front();

@@ -301,7 +301,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   Scene sc;
   sc.path = source;
   Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
-                             "gravity", "lifting_fix"});
+                             "gravity", "lifting_fix", "open_order"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");
@@ -372,6 +372,9 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     p.gravity = {g.x / l, g.y / l};
   }
   p.lifting_fix = o.boolean("lifting_fix", true);
+  p.open_order = o.str("open_order", "layers");
+  if (p.open_order != "layers" && p.open_order != "lowest")
+    throw Input_error(source + ": open_order: must be \"layers\" or \"lowest\"");
   if (o.has("boundary")) {
     Obj b = o.sub("boundary", {"lambda_l", "lambda_u", "grow_to_touch"});
     p.lambda_l = b.has("lambda_l") ? b.positive("lambda_l") : 0;

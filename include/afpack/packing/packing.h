@@ -35,6 +35,10 @@ struct Pack_params {
   /// (Eq. 19), the fix of the one-sided lifting (Fig. 14-15). Off: re-place it against
   /// its neighbour and the crossed wall, as without the fix.
   bool lifting_fix = true;
+  /// Open form order: "layers" (Alg. 7: from the lowest corner along the bottom wall,
+  /// then along the front, layer after layer) or "lowest" (always the lowest front
+  /// segment along gravity next; suits curved and non-convex domains).
+  std::string open_order = "layers";
 };
 
 /// Placed particles, stored flat (no per-particle allocation).
