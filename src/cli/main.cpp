@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "afpack/core/error.h"
+#include "afpack/core/shape.h"
 #include "afpack/io/outputs.h"
 #include "afpack/io/wkt.h"
 #include "afpack/scene/scene.h"
@@ -29,6 +30,10 @@ const char* usage =
     "  afpack verify --domain D.wkt --particles P.wkt\n"
     "      Exact check of a packing file as written: all particles convex, inside the closed domain,\n"
     "      no overlapping interiors. Prints JSON; exit 0 if certified, 1 on violations, 2 on bad input.\n"
+    "  afpack bench-accuracy SCENE.json [--max-particles N] [--method open|closed]\n"
+    "      Runs the scene with each kernel (fast, filtered, exact) and prints one table row per\n"
+    "      kernel: time, ratio to fast, particles, density, the exact verifier's counts, max\n"
+    "      penetration, min gap, zero-gap contacts, exact hand-offs. A benchmark: run by hand.\n"
     "  afpack --help | --version\n";
 
 struct Args {
@@ -66,6 +71,58 @@ long parse_long(const std::string& s, const std::string& what, long lo, long hi)
   return v;
 }
 
+// Packs, writes the particles and the domain as WKT text, reads both back and runs the
+// exact verifier on them: the figures describe what was written, not what was in memory.
+struct Run {
+  Packing packing;
+  std::string wkt, domain_wkt;
+  Verify_report verify;
+};
+Run pack_and_certify(const Scene& sc) {
+  Run r;
+  r.packing = pack(sc.domain, sc.params);
+  r.wkt = particles_wkt(r.packing.particles);
+  r.domain_wkt = to_wkt(sc.domain) + "\n";
+  Domain back = parse_wkt_domain(r.domain_wkt, "domain.wkt");
+  back.validate("domain.wkt");
+  r.verify = verify_packing(back, parse_wkt_particles(r.wkt, "particles.wkt"));
+  return r;
+}
+
+double density(const Scene& sc, const Particle_set& ps) {
+  double a = 0;
+  for (std::size_t i = 0; i < ps.count(); ++i) a += polygon_area(ps.poly(i));
+  return a / sc.domain.area();
+}
+
+// "What accuracy costs": the scene in each kernel mode, one row per mode.
+int cmd_bench_accuracy(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {"--max-particles", "--method"});
+  if (a.pos.size() != 1) throw Input_error("bench-accuracy: expected one scene file");
+  Scene sc = load_scene(a.pos[0]);
+  if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
+  if (const auto* m = a.get("--method")) {
+    if (*m != "open" && *m != "closed") throw Input_error("--method: must be open or closed");
+    sc.params.method = *m;
+  }
+  std::printf("%s (%s form)\n\n", sc.path.c_str(), sc.params.method.c_str());
+  std::printf("| kernel | time (s) | x fast | particles | density | overlapping pairs | outside | max penetration | min gap | zero-gap contacts | exact hand-offs | repairs |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  double t_fast = 0;
+  for (Kernel_mode k : {Kernel_mode::fast, Kernel_mode::filtered, Kernel_mode::exact}) {
+    sc.params.kernel = k;
+    const Run r = pack_and_certify(sc);
+    const double t = r.packing.stats.time_s;
+    if (k == Kernel_mode::fast) t_fast = t;
+    std::printf("| %s | %.3f | %.2f | %zu | %.4f | %ld | %ld | %.3g | %.3g | %ld | %ld | %ld |\n", to_string(k), t,
+                t_fast > 0 ? t / t_fast : 0.0, r.packing.particles.count(), density(sc, r.packing.particles),
+                r.verify.overlapping_pairs, r.verify.outside, r.verify.max_penetration, r.verify.min_gap,
+                r.verify.touching_pairs, r.packing.stats.exact_handoffs, r.packing.stats.rounding_repairs);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 int cmd_pack(int argc, char** argv) {
   const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles"});
   if (a.pos.size() != 1) throw Input_error("pack: expected one scene file (see afpack --help)");
@@ -77,22 +134,14 @@ int cmd_pack(int argc, char** argv) {
   if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
 
   Staged_output stage(*out);  // fails early if DIR cannot be created
-  const Packing pk = pack(sc.domain, sc.params);
-  const std::string wkt = particles_wkt(pk.particles);
-  const std::string dom_wkt = to_wkt(sc.domain) + "\n";
-  // Certify what was written: parse both files back and run the exact verifier.
-  Domain dom_back = parse_wkt_domain(dom_wkt, "domain.wkt");
-  dom_back.validate("domain.wkt");
-  const Verify_report vr = verify_packing(dom_back, parse_wkt_particles(wkt, "particles.wkt"));
+  const Run run = pack_and_certify(sc);
+  const Packing& pk = run.packing;
+  const Verify_report& vr = run.verify;
+  const std::string& wkt = run.wkt;
+  const std::string& dom_wkt = run.domain_wkt;
   const Boundary_gap bg = boundary_gap(sc.domain, pk.particles);
 
-  double parea = 0;
-  for (std::size_t i = 0; i < pk.particles.count(); ++i) {
-    const Poly_view v = pk.particles.poly(i);
-    double a2 = 0;
-    for (int k = 0; k < v.n; ++k) a2 += cross(v[k] - v[0], v[(k + 1) % v.n] - v[0]);
-    parea += 0.5 * a2;
-  }
+  const double parea = density(sc, pk.particles) * sc.domain.area();
   std::vector<std::string> names;
   for (const auto& s : sc.params.particles.shapes) names.push_back(s.name);
 
@@ -110,6 +159,8 @@ int cmd_pack(int argc, char** argv) {
   r["nonconvex"] = vr.nonconvex;
   r["certified"] = vr.certified();
   r["touching_pairs"] = vr.touching_pairs;
+  r["max_penetration"] = vr.max_penetration;
+  r["min_gap"] = vr.min_gap;
   r["boundary_gap"] = {{"mean", bg.mean}, {"max", bg.max}, {"samples", bg.samples},
                        {"fitted_touching_fraction", bg.touching_fraction},
                        {"unit", "mean particle size (circumscribed radius)"}};
@@ -160,6 +211,7 @@ int main(int argc, char** argv) {
     }
     if (!std::strcmp(argv[1], "pack")) return cmd_pack(argc, argv);
     if (!std::strcmp(argv[1], "verify")) return cmd_verify(argc, argv);
+    if (!std::strcmp(argv[1], "bench-accuracy")) return cmd_bench_accuracy(argc, argv);
     throw Input_error(std::string("unknown command '") + argv[1] + "' (see afpack --help)");
   } catch (const Input_error& e) {
     std::cerr << "afpack: error: " << e.what() << "\n";

@@ -1,6 +1,7 @@
 #include "afpack/io/wkt.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -42,11 +43,13 @@ class Lexer {
   double number(const char* ctx) {
     skip();
     const char* b = m_t.c_str() + m_i;
-    char* e = nullptr;
-    const double v = std::strtod(b, &e);
-    if (e == b) fail(std::string("expected a number ") + ctx);
-    for (const char* q = b; q < e; ++q) advance();
-    if (!std::isfinite(v)) fail("coordinate is not a finite number");
+    const char* end = m_t.c_str() + m_t.size();
+    const char* q = b + (b < end && *b == '+');  // from_chars does not take a leading '+'
+    double v = 0;
+    const auto r = std::from_chars(q, end, v);
+    if (r.ec == std::errc::invalid_argument || r.ptr == q) fail(std::string("expected a number ") + ctx);
+    if (r.ec == std::errc::result_out_of_range || !std::isfinite(v)) fail("coordinate is not a finite number");
+    for (const char* p = b; p < r.ptr; ++p) advance();
     return v;
   }
   bool at_end() {
@@ -163,13 +166,18 @@ std::vector<Ring> parse_wkt_particles(const std::string& text, const std::string
   return out;
 }
 
+namespace {
+void append_double(std::string& s, double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);  // shortest repr that round-trips
+  s.append(buf, r.ptr);
+}
+}  // namespace
+
 std::string format_double(double v) {
-  char buf[40];
-  for (int p = 15; p <= 17; ++p) {  // shortest of 15..17 digits that reads back exactly
-    std::snprintf(buf, sizeof buf, "%.*g", p, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
+  std::string s;
+  append_double(s, v);
+  return s;
 }
 
 namespace {
@@ -178,9 +186,9 @@ void append_ring(std::string& s, const Ring& r) {
   for (std::size_t i = 0; i <= r.size(); ++i) {
     const Vec2 v = r[i % r.size()];
     if (i) s += ", ";
-    s += format_double(v.x);
+    append_double(s, v.x);
     s += ' ';
-    s += format_double(v.y);
+    append_double(s, v.y);
   }
   s += ')';
 }

@@ -385,7 +385,12 @@ class Front_packer {
     // Fast mode cannot afford exact checks against d and e; it keeps a slop instead, a
     // fixed nudge away from them (Box2D's linear slop in spirit), so rounding rarely
     // leaves a placed particle inside its neighbours.
-    if (fast) c = c + tol::fast_slop * std::max({std::fabs(c.x), std::fabs(c.y), cand.radius}) * away(c, d, e, wall);
+    // Its scale is the magnitude of the numbers the placement was computed from: the
+    // particle's coordinates, and for walls (long segments) the domain's extent.
+    if (fast) {
+      const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius, (d <= -10 || e <= -10 || wall >= 0) ? m_dom_mag : 0.0});
+      c = c + tol::fast_slop * mag * away(c, d, e, wall);
+    }
     for (int pass = 0;; ++pass) {
       instance(cand, c, m_tmp);
       const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
@@ -505,6 +510,7 @@ class Front_packer {
   Segment_grid m_seg_grid;
   Particle_grid m_grid;
   double m_rmax = 0;
+  double m_dom_mag = 0;  // largest coordinate magnitude of the domain
   std::vector<Ring> m_ib_pieces;
   Vec2 m_ib_ref;
   Vec2 m_c0;          // Eq. 17 centre
@@ -720,8 +726,23 @@ Packing Front_packer<K>::run() {
   for (const auto& b : m_segs) sp.push_back({b.a, b.b});
   m_seg_grid.init(lo, hi, 2 * rmax, sp);
   m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
+  m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
   m_out.particles.first.push_back(0);
   m_open = m_p.method == "open";
+  {
+    // Reserve for the most particles the domain can hold (smallest size, density 1):
+    // untouched reserved pages cost no memory, and growth would copy everything.
+    double amin = HUGE_VAL;  // smallest particle area: random shapes hold >= 5% of their circle
+    for (const auto& sh : m_p.particles.shapes)
+      amin = std::min(amin, sh.random_min > 0 ? 0.05 * detmath::pi : polygon_area(sh.ref.view()));
+    amin *= m_p.particles.size.min * m_p.particles.size.min;
+    const double most = std::min<double>(static_cast<double>(m_p.max_particles), m_dom.area() / std::max(amin, 1e-300) + 16);
+    const std::size_t np = static_cast<std::size_t>(std::min(most, 2e8));
+    std::size_t nv = 0;
+    for (const auto& sh : m_p.particles.shapes) nv = std::max<std::size_t>(nv, sh.random_min > 0 ? sh.random_max : sh.ref.v.size());
+    m_out.particles.reserve(np, np * nv);
+    m_nodes.reserve(np + 64);
+  }
 
   bool started = false;
   if (m_p.max_particles > 0) {
@@ -756,7 +777,11 @@ Packing Front_packer<K>::run() {
       };
       const double size0 = cand.size;
       Vec2 c;
-      if (!place_on(d, e, cand, c)) { close_segment(); continue; }
+      if (!place_on(d, e, cand, c)) {
+        if (m_trace) std::fprintf(stderr, "no placement\n");
+        close_segment();
+        continue;
+      }
       bool fitted = false;
       const Vec2 c_placed = c;
       bool ok = treat_boundary(d, e, cand, c, fitted) == Fit::ok;

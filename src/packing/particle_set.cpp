@@ -14,4 +14,15 @@ void Particle_set::add(Poly_view p, Vec2 c, double s, double angle, int shp, boo
   radius.push_back(static_cast<float>(r));
 }
 
+void Particle_set::reserve(std::size_t n, std::size_t nv) {
+  verts.reserve(nv);
+  first.reserve(n + 1);
+  center.reserve(n);
+  size.reserve(n);
+  angle_deg.reserve(n);
+  shape.reserve(n);
+  fitted.reserve(n);
+  radius.reserve(n);
+}
+
 }  // namespace afpack

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "afpack/geometry/contact.h"
+#include "afpack/geometry/gjk.h"
+#include "afpack/io/wkt.h"
 #include "afpack/geometry/hull.h"
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -35,6 +37,47 @@ bool interior_point(Poly_view p, Vec2& out) {
   return false;
 }
 
+// Minimum translation distance of two overlapping convex polygons: the smallest
+// projection overlap over the edge normals of both (the edges of A (-) B). Long double:
+// only the magnitude is reported; whether they overlap was decided exactly.
+double penetration_depth(Poly_view a, Poly_view b) {
+  long double depth = HUGE_VALL;
+  auto axes = [&](Poly_view x, Poly_view y) {
+    for (int i = 0; i < x.n; ++i) {
+      const long double ex = (long double)x[(i + 1) % x.n].x - x[i].x, ey = (long double)x[(i + 1) % x.n].y - x[i].y;
+      const long double l = std::sqrt(ex * ex + ey * ey);
+      const long double nx = ey / l, ny = -ex / l;
+      long double hx = -HUGE_VALL, ly = HUGE_VALL;
+      for (int k = 0; k < x.n; ++k) hx = std::max(hx, x[k].x * nx + x[k].y * ny);
+      for (int k = 0; k < y.n; ++k) ly = std::min(ly, y[k].x * nx + y[k].y * ny);
+      depth = std::min(depth, hx - ly);
+    }
+  };
+  axes(a, b);
+  axes(b, a);
+  return static_cast<double>(std::max(depth, 0.0L));
+}
+
+// Distance between two disjoint convex polygons: attained from a vertex to an edge.
+double vertex_edge_gap(Poly_view a, Poly_view b) {
+  long double best = HUGE_VALL;
+  auto scan = [&](Poly_view x, Poly_view y) {
+    for (int i = 0; i < x.n; ++i)
+      for (int k = 0; k < y.n; ++k) {
+        const Vec2 p = y[k], q = y[(k + 1) % y.n];
+        const long double tx = (long double)q.x - p.x, ty = (long double)q.y - p.y;
+        const long double px = (long double)x[i].x - p.x, py = (long double)x[i].y - p.y;
+        long double u = (px * tx + py * ty) / (tx * tx + ty * ty);
+        u = u < 0 ? 0 : (u > 1 ? 1 : u);
+        const long double dx = px - u * tx, dy = py - u * ty;
+        best = std::min(best, dx * dx + dy * dy);
+      }
+  };
+  scan(a, b);
+  scan(b, a);
+  return static_cast<double>(std::sqrt(best));
+}
+
 std::string jstr(const std::string& s) {
   std::string r = "\"";
   for (char c : s) {
@@ -50,7 +93,8 @@ std::string Verify_report::to_json() const {
                   ", \"particles\": " + std::to_string(particles) +
                   ", \"overlapping_pairs\": " + std::to_string(overlapping_pairs) +
                   ", \"outside\": " + std::to_string(outside) + ", \"nonconvex\": " + std::to_string(nonconvex) +
-                  ", \"touching_pairs\": " + std::to_string(touching_pairs) + ", \"violations\": [";
+                  ", \"touching_pairs\": " + std::to_string(touching_pairs) + ", \"max_penetration\": " +
+                  format_double(max_penetration) + ", \"min_gap\": " + format_double(min_gap) + ", \"violations\": [";
   for (std::size_t i = 0; i < violations.size(); ++i) s += (i ? ", " : "") + jstr(violations[i]);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f", time_s);
@@ -124,11 +168,19 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
       const double rr = rad[i] + rad[j];
       if (norm2(centre[j] - centre[i]) > rr * rr) return;
       const Contact_state st = polygon_contact<K>(v, Poly_view{ps[j].data(), (int)ps[j].size()});
+      const Poly_view w{ps[j].data(), (int)ps[j].size()};
       if (st == Contact_state::overlap) {
         ++r.overlapping_pairs;
+        r.max_penetration = std::max(r.max_penetration, penetration_depth(v, w));
         note("particles " + std::to_string(j + 1) + " and " + std::to_string(i + 1) + " overlap");
       } else if (st == Contact_state::touch) {
         ++r.touching_pairs;
+      } else {
+        // GJK is accurate for clear gaps; near zero it reports contact, so the gap of an
+        // exactly separated pair is then measured vertex-to-edge in long double.
+        const Gjk_result gr = gjk_distance(v, w);
+        const double g = (!gr.overlap && gr.distance > 1e-9 * (rad[i] + rad[j])) ? gr.distance : vertex_edge_gap(v, w);
+        if (r.min_gap < 0 || g < r.min_gap) r.min_gap = g;
       }
     });
     g.insert(static_cast<int>(i), centre[i]);

@@ -15,7 +15,7 @@ Domain parse_wkt_domain(const std::string& text, const std::string& source);
 /// Parses a particle file: one POLYGON per non-empty line, outer ring only.
 std::vector<Ring> parse_wkt_particles(const std::string& text, const std::string& source);
 
-std::string format_double(double v);  ///< shortest of %.17g that round-trips
+std::string format_double(double v);  ///< shortest decimal that reads back exactly (<= 17 digits)
 std::string to_wkt(const Ring& r);     ///< POLYGON((...)) with the ring closed
 std::string to_wkt(const Domain& d);   ///< POLYGON or MULTIPOLYGON
 

@@ -56,6 +56,7 @@ struct Particle_set {
     return {verts.data() + first[i], static_cast<int>(first[i + 1] - first[i])};
   }
   void add(Poly_view p, Vec2 c, double size, double angle, int shape, bool fitted, double radius);
+  void reserve(std::size_t particles, std::size_t vertices);
 };
 
 struct Pack_stats {

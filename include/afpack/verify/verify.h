@@ -10,7 +10,10 @@
 namespace afpack {
 
 struct Verify_report {
-  long particles = 0, overlapping_pairs = 0, outside = 0, nonconvex = 0, touching_pairs = 0;
+  long particles = 0, overlapping_pairs = 0, outside = 0, nonconvex = 0;
+  long touching_pairs = 0;     ///< exact zero gap (boundaries meet, interiors disjoint)
+  double max_penetration = 0;  ///< deepest overlap (minimum translation distance), domain units
+  double min_gap = -1;         ///< smallest positive distance between neighbours (-1: none)
   std::vector<std::string> violations;  ///< the first few, human-readable
   double time_s = 0;
   bool certified() const { return overlapping_pairs == 0 && outside == 0 && nonconvex == 0; }
