@@ -24,6 +24,7 @@ const char* usage =
     "\n"
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
+    "              [--method open|closed]\n"
     "      Packs the scene and writes DIR/particles.wkt, particles.csv, domain.wkt, report.json and\n"
     "      packing.svg atomically; prints the report. Exit 0, or 1 if the exact verifier finds a\n"
     "      violation in the written packing, 2 on bad input.\n"
@@ -124,7 +125,7 @@ int cmd_bench_accuracy(int argc, char** argv) {
 }
 
 int cmd_pack(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles"});
+  const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles", "--method"});
   if (a.pos.size() != 1) throw Input_error("pack: expected one scene file (see afpack --help)");
   const std::string* out = a.get("--out");
   if (!out) throw Input_error("pack: --out DIR is required");
@@ -132,6 +133,10 @@ int cmd_pack(int argc, char** argv) {
   if (const auto* s = a.get("--seed")) sc.params.seed = static_cast<std::uint64_t>(parse_long(*s, "--seed", 0, 9007199254740991L));
   if (const auto* k = a.get("--kernel")) sc.params.kernel = parse_kernel_mode(*k, "--kernel");
   if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
+  if (const auto* m = a.get("--method")) {
+    if (*m != "open" && *m != "closed") throw Input_error("--method: must be open or closed");
+    sc.params.method = *m;
+  }
 
   Staged_output stage(*out);  // fails early if DIR cannot be created
   const Run run = pack_and_certify(sc);

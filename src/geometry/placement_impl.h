@@ -18,6 +18,49 @@ inline Vec2 nearest_on_segment(Vec2 a, Vec2 b, Vec2 p) {
   return a + t * d;
 }
 
+// Edges a0a1 and b0b1 that are parallel and collinear to within 1e-12 of their length
+// (in double) and overlap: appends the overlap's end points, projected on a0a1. Exactly
+// collinear pieces are reported by the kernel's intersection as well; duplicates are
+// harmless (the selection rule is the same for equal points).
+// A shared piece [p, q] of the two loci: every point of it touches both elements. Its
+// end points are candidates, and so are its points nearest to the two front references
+// (side_a, side_b): beside a particle on a lattice, the solution is inside the piece.
+template <class K>
+void add_piece(const typename K::Point_2& p, const typename K::Point_2& q, const typename K::Point_2* side_a,
+               const typename K::Point_2* side_b, std::vector<typename K::Point_2>& out) {
+  out.push_back(p);
+  out.push_back(q);
+  if (!side_a) return;
+  const Vec2 a{CGAL::to_double(p.x()), CGAL::to_double(p.y())}, b{CGAL::to_double(q.x()), CGAL::to_double(q.y())};
+  for (const auto* r : {side_a, side_b}) {
+    const Vec2 x{CGAL::to_double(r->x()), CGAL::to_double(r->y())};
+    const double l2 = norm2(b - a);
+    if (!(l2 > 0)) continue;
+    const double u = dot(x - a, b - a) / l2;
+    if (u > 0 && u < 1) out.push_back(typename K::Point_2(a.x + u * (b.x - a.x), a.y + u * (b.y - a.y)));
+  }
+}
+
+template <class K>
+void near_collinear_overlap(const typename K::Point_2& a0, const typename K::Point_2& a1, const typename K::Point_2& b0,
+                            const typename K::Point_2& b1, const typename K::Point_2* side_a,
+                            const typename K::Point_2* side_b, std::vector<typename K::Point_2>& out) {
+  const Vec2 p{CGAL::to_double(a0.x()), CGAL::to_double(a0.y())}, q{CGAL::to_double(a1.x()), CGAL::to_double(a1.y())};
+  const Vec2 u{CGAL::to_double(b0.x()), CGAL::to_double(b0.y())}, v{CGAL::to_double(b1.x()), CGAL::to_double(b1.y())};
+  const Vec2 t = q - p, w = v - u;
+  const double lt = norm(t), lw = norm(w);
+  if (!(lt > 0) || !(lw > 0)) return;
+  constexpr double rel = 1e-12;
+  if (std::fabs(cross(t, w)) > rel * lt * lw) return;                    // not parallel
+  if (std::fabs(cross(t, u - p)) > rel * lt * std::max(lt, lw)) return;  // not on one line
+  if (std::fabs(cross(t, v - p)) > rel * lt * std::max(lt, lw)) return;
+  const double s0 = dot(u - p, t) / (lt * lt), s1 = dot(v - p, t) / (lt * lt);
+  const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
+  if (!(hi - lo > rel)) return;  // no overlap of positive length
+  const typename K::Point_2 e0(p.x + lo * t.x, p.y + lo * t.y), e1(p.x + hi * t.x, p.y + hi * t.y);
+  add_piece<K>(e0, e1, side_a, side_b, out);
+}
+
 // All points of the intersection of two closed convex polygon boundaries; a shared
 // collinear piece contributes its two endpoints. Bounding boxes prune edge pairs in
 // double; the intersection test itself is the kernel's (exact under Epick/Epeck).
@@ -43,7 +86,13 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   mark(l2, left2);
   thread_local std::vector<CGAL::Bbox_2> box2;
   box2.clear();
-  for (int j = 0; j < m; ++j) box2.push_back(l2[j].bbox() + l2[(j + 1) % m].bbox());
+  // Boxes grown by 1e-12 of their size and position, so that nearly collinear edges a
+  // few ulps apart still meet the box test.
+  for (int j = 0; j < m; ++j) {
+    const CGAL::Bbox_2 b = l2[j].bbox() + l2[(j + 1) % m].bbox();
+    const double g = 1e-12 * (b.xmax() - b.xmin() + b.ymax() - b.ymin() + std::fabs(b.xmin()) + std::fabs(b.ymin()));
+    box2.push_back(CGAL::Bbox_2(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g));
+  }
   auto do_int = K().do_intersect_2_object();
   auto inter = K().intersect_2_object();
   for (int i = 0; i < n; ++i) {
@@ -57,14 +106,14 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
       const int j1 = (j + 1) % m;
       if ((left2[j] && left2[j1]) || !CGAL::do_overlap(b1, box2[j])) continue;
       const S s2(l2[j], l2[j1]);
+      // Nearly collinear overlapping edges (a lattice whose coordinates were rounded):
+      // their overlap's end points are candidates too, as they would be exactly.
+      near_collinear_overlap<K>(p0, p1, l2[j], l2[j1], side_a, side_b, out);
       if (!do_int(s1, s2)) continue;
       const auto r = inter(s1, s2);
       if (!r) continue;
       if (const P* pt = boost::get<P>(&*r)) out.push_back(*pt);
-      else if (const S* sg = boost::get<S>(&*r)) {
-        out.push_back(sg->source());
-        out.push_back(sg->target());
-      }
+      else if (const S* sg = boost::get<S>(&*r)) add_piece<K>(sg->source(), sg->target(), side_a, side_b, out);
     }
   }
 }
@@ -94,19 +143,26 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
   };
 
   std::optional<P> best;
-  double best_score = 0;
+  double best_score = 0, best_near_d = 0;
   const Vec2 dir = re - rd;
   for (const P& c : scratch.candidates) {
     if (!inner(d, c) || !inner(e, c)) continue;
-    if (side_rule && orient(prd, pre, c) != CGAL::RIGHT_TURN) continue;
-    // Ranking only (every admissible point is a valid placement): distance to the
-    // right of the front line, in double.
+    // Side and ranking (every admissible point is a valid placement; certification
+    // follows): the distance right of the front line, in double. Within 1e-9 of the front
+    // length squared counts as on the line, so rounded lattices choose as exact ones do.
     const Vec2 cd{CGAL::to_double(c.x()), CGAL::to_double(c.y())};
     const double score = side_rule ? cross(cd - rd, dir) : 0.0;
-    if (!best || score > best_score ||
-        (score == best_score && K().compare_xy_2_object()(c, *best) == CGAL::SMALLER)) {
+    const double near_d = norm2(cd - rd);
+    const double tie = 1e-9 * norm2(dir);
+    if (side_rule && score < -tie) continue;  // left of the front: the filled side
+    const bool better = score < best_score - tie;  // nearest the front line: tucked in
+    const bool tied = !better && score <= best_score + tie;
+    if (!best || better ||
+        (tied && (near_d < best_near_d - tie ||
+                  (near_d <= best_near_d + tie && K().compare_xy_2_object()(c, *best) == CGAL::SMALLER)))) {
       best = c;
       best_score = score;
+      best_near_d = near_d;
     }
   }
   return best;

@@ -223,8 +223,10 @@ class Front_packer {
   // within reach is grown to touch it (Alg. 4, branch d1 > 0).
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted) {
     fitted = false;
-    const double lo = m_p.lambda_l > 0 ? m_p.lambda_l : m_p.particles.size.min;
-    const double hi = m_p.lambda_u > 0 ? m_p.lambda_u : m_p.particles.size.max;
+    const Shape_spec& spec = m_p.particles.shapes[cand.shape];
+    const Distribution& sd = spec.has_size ? spec.size : m_p.particles.size;
+    const double lo = m_p.lambda_l > 0 ? m_p.lambda_l : sd.min;  // §3.5.2: lambda_l = lambda_min
+    const double hi = m_p.lambda_u > 0 ? m_p.lambda_u : sd.max;  // lambda_u = lambda_max
     const double reach = cand.radius * (std::max(hi, cand.size) / cand.size);
     if (norm(c - m_c0) + reach < m_r_eb) return Fit::ok;  // Eq. 18
     double upper = hi;
@@ -733,9 +735,10 @@ Packing Front_packer<K>::run() {
     // Reserve for the most particles the domain can hold (smallest size, density 1):
     // untouched reserved pages cost no memory, and growth would copy everything.
     double amin = HUGE_VAL;  // smallest particle area: random shapes hold >= 5% of their circle
-    for (const auto& sh : m_p.particles.shapes)
-      amin = std::min(amin, sh.random_min > 0 ? 0.05 * detmath::pi : polygon_area(sh.ref.view()));
-    amin *= m_p.particles.size.min * m_p.particles.size.min;
+    for (const auto& sh : m_p.particles.shapes) {
+      const double smin = sh.has_size ? sh.size.min : m_p.particles.size.min;
+      amin = std::min(amin, (sh.random_min > 0 ? 0.05 * detmath::pi : polygon_area(sh.ref.view())) * smin * smin);
+    }
     const double most = std::min<double>(static_cast<double>(m_p.max_particles), m_dom.area() / std::max(amin, 1e-300) + 16);
     const std::size_t np = static_cast<std::size_t>(std::min(most, 2e8));
     std::size_t nv = 0;
@@ -786,7 +789,9 @@ Packing Front_packer<K>::run() {
       const Vec2 c_placed = c;
       bool ok = treat_boundary(d, e, cand, c, fitted) == Fit::ok;
       if (!ok) ++m_out.stats.boundary_rejects;
+      if (m_trace && !ok) std::fprintf(stderr, "boundary reject at (%g, %g)\n", c.x, c.y);
       ok = ok && certify(cand, c, d, e);
+      if (m_trace && !ok) std::fprintf(stderr, "not certified at (%g, %g), %zu overlapped\n", c.x, c.y, m_over.size());
       bool fallback = false;
       if (!ok) {
         cand.resize(size0);

@@ -1,5 +1,7 @@
 #include "afpack/packing/particle_source.h"
 
+#include <algorithm>
+
 #include "afpack/core/detmath.h"
 
 namespace afpack {
@@ -33,9 +35,16 @@ void Particle_source::next(Candidate& c) {
   } else {
     c.ref = spec.ref;  // vector assignment reuses capacity
   }
-  const double size = m_params.size.sample(m_rng);
+  const double size = (spec.has_size ? spec.size : m_params.size).sample(m_rng);
   c.angle_deg = m_params.rotation.sample(m_rng);
   c.resize(size);
+}
+
+double Particle_source::max_radius() const {
+  double r = m_params.size.max;
+  for (const Shape_spec& s : m_params.shapes)
+    if (s.has_size) r = std::max(r, s.size.max);
+  return r;
 }
 
 }  // namespace afpack

@@ -126,21 +126,27 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
     throw Input_error(src + ": " + path + ": a shape needs a \"type\" string");
   const std::string type = j["type"].get<std::string>();
   Shape_spec s;
-  auto fraction = [&](const Obj& o) { s.fraction = o.positive("fraction", 1.0); };
+  auto fraction = [&](const Obj& o) {
+    s.fraction = o.positive("fraction", 1.0);
+    if (o.has("size")) {  // a per-shape size distribution (bimodal mixes)
+      s.size = parse_distribution(o, "size", false);
+      s.has_size = true;
+    }
+  };
   try {
     if (type == "regular") {
-      Obj o(j, path, src, {"type", "vertices", "fraction"});
+      Obj o(j, path, src, {"type", "vertices", "fraction", "size"});
       const long n = o.integer("vertices", 3, 1000);
       s.ref = make_regular(static_cast<int>(n));
       s.name = "regular" + std::to_string(n);
       fraction(o);
     } else if (type == "rectangle") {
-      Obj o(j, path, src, {"type", "aspect", "fraction"});
+      Obj o(j, path, src, {"type", "aspect", "fraction", "size"});
       s.ref = make_rectangle(o.positive("aspect", 1.0));
       s.name = "rectangle";
       fraction(o);
     } else if (type == "polygon") {
-      Obj o(j, path, src, {"type", "points", "fraction"});
+      Obj o(j, path, src, {"type", "points", "fraction", "size"});
       const json& pts = o.raw("points");
       if (!pts.is_array()) throw Input_error(src + ": " + o.field("points") + ": must be a list of [x, y]");
       std::vector<Vec2> v;
@@ -154,7 +160,7 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
       s.name = "polygon";
       fraction(o);
     } else if (type == "random_convex") {
-      Obj o(j, path, src, {"type", "min_vertices", "max_vertices", "fraction"});
+      Obj o(j, path, src, {"type", "min_vertices", "max_vertices", "fraction", "size"});
       s.random_min = static_cast<int>(o.integer("min_vertices", 3, 256));
       s.random_max = static_cast<int>(o.integer("max_vertices", 3, 256));
       if (s.random_max < s.random_min) o.fail("max_vertices must be >= min_vertices");
@@ -162,8 +168,8 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
       fraction(o);
     } else if (type == "ellipse" || type == "superellipse") {
       const bool se = type == "superellipse";
-      Obj o(j, path, src, se ? std::set<std::string>{"type", "aspect", "m", "vertices", "tolerance", "fraction"}
-                             : std::set<std::string>{"type", "aspect", "vertices", "tolerance", "fraction"});
+      Obj o(j, path, src, se ? std::set<std::string>{"type", "aspect", "m", "vertices", "tolerance", "fraction", "size"}
+                             : std::set<std::string>{"type", "aspect", "vertices", "tolerance", "fraction", "size"});
       const double aspect = o.positive("aspect", 1.0);
       const double m = se ? o.num("m") : 2.0;
       if (o.has("vertices") && o.has("tolerance")) o.fail("give either vertices or tolerance, not both");
@@ -301,7 +307,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   Scene sc;
   sc.path = source;
   Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
-                             "gravity", "lifting_fix", "open_order"});
+                             "gravity", "lifting_fix", "open_order", "note"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");

@@ -27,12 +27,14 @@ struct Placement_scratch {
 /// Alg. 3: the reference point c of the new particle (vertex offsets `shape`) such
 /// that it touches d and e. Among all points of the two loci's boundary intersection:
 ///  - a segment element only admits points with c strictly on its inner (left) side;
-///  - the point must lie strictly right of the oriented front segment ref(d) -> ref(e),
-///    where a segment's ref is its point nearest to the other element's ref (for two
-///    segments the side rule is skipped: the inner-side rule already decides);
-///  - of the admissible points the one farthest right of that line wins, ties broken
-///    by the lexicographically smallest (x, y). Where the loci share a collinear piece
-///    its two endpoints are the candidates, so the rule picks one of them.
+///  - the point must not lie left of the oriented front segment ref(d) -> ref(e), where
+///    a segment's ref is its point nearest to the other element's ref (for two segments
+///    the side rule is skipped: the inner-side rule already decides);
+///  - of the admissible points the one nearest that line wins (the particle tucked in
+///    between d and e, the densest choice); ties go to the point nearest ref(d), then
+///    to the lexicographically smallest (x, y). Where the loci share a collinear piece
+///    (all of it touches both), its end points and its points nearest ref(d) and ref(e)
+///    are the candidates, so on a lattice the site beside d is chosen.
 /// Returns nullopt when the loci do not meet on the admissible side ("no placement").
 template <class K>
 std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,

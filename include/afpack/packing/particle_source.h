@@ -16,6 +16,8 @@ struct Shape_spec {
   int random_min = 0;    ///< random_convex: vertex count range (0 = fixed shape)
   int random_max = 0;
   double fraction = 1;   ///< number fraction; normalised over all shapes
+  bool has_size = false; ///< own size distribution instead of Particle_params::size
+  Distribution size;
 };
 
 struct Particle_params {
@@ -41,7 +43,8 @@ class Particle_source {
  public:
   Particle_source(const Particle_params& p, std::uint64_t seed);
   void next(Candidate& c);
-  double max_radius() const { return m_params.size.max; }
+  /// Largest size any shape can draw.
+  double max_radius() const;
 
  private:
   const Particle_params& m_params;

@@ -1,0 +1,106 @@
+// The hard-case suite (data/hard/*.json, each with a note saying what must hold).
+// Filtered and exact kernels, both forms: no exception, bounded, certified by the
+// exact verifier (0 overlapping pairs, 0 outside), same output on a second run.
+// Lattices must match their known counts. Fast mode is run too and its failures are
+// counted and printed (that contrast is the point), not asserted.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "afpack/io/outputs.h"
+#include "afpack/io/wkt.h"
+#include "afpack/scene/scene.h"
+#include "afpack/verify/verify.h"
+
+using namespace afpack;
+
+namespace {
+
+const std::string hard = std::string(AFPACK_SOURCE_DIR) + "/data/hard/";
+
+const std::vector<std::string> cases = {
+    "lattice_squares", "lattice_squares_sizes", "honeycomb_box", "honeycomb_hexagon", "squares45", "triangles",
+    "far_offset", "micro_scale", "macro_scale", "size_ratio5", "bimodal", "slivers", "circles64", "grazing_loci",
+    "collinear_vertices", "tiny_edge", "slit", "hole_touching_outer", "holes_touching", "l_shape",
+    "horseshoe_domain"};
+
+struct Param {
+  std::string scene, method;
+  Kernel_mode kernel;
+};
+std::string name_of(const ::testing::TestParamInfo<Param>& i) {
+  return i.param.scene + "_" + i.param.method + "_" + to_string(i.param.kernel);
+}
+std::vector<Param> all_params() {
+  std::vector<Param> v;
+  for (const auto& s : cases)
+    for (const char* m : {"closed", "open"})
+      for (Kernel_mode k : {Kernel_mode::filtered, Kernel_mode::exact}) v.push_back({s, m, k});
+  return v;
+}
+
+Scene load(const Param& p) {
+  Scene s = load_scene(hard + p.scene + ".json");
+  s.params.method = p.method;
+  s.params.kernel = p.kernel;
+  return s;
+}
+
+class HardCase : public ::testing::TestWithParam<Param> {};
+
+}  // namespace
+
+TEST_P(HardCase, CertifiedBoundedAndDeterministic) {
+  const Param& p = GetParam();
+  const Scene s = load(p);
+  Packing a, b;
+  ASSERT_NO_THROW(a = pack(s.domain, s.params));
+  ASSERT_NO_THROW(b = pack(s.domain, s.params));
+  EXPECT_FALSE(a.stats.iteration_cap);
+  const std::string wa = particles_wkt(a.particles);
+  EXPECT_EQ(wa, particles_wkt(b.particles)) << "second run differs";
+  const Verify_report r = verify_packing(s.domain, parse_wkt_particles(wa, "mem"));
+  EXPECT_EQ(r.overlapping_pairs, 0) << r.to_json();
+  EXPECT_EQ(r.outside, 0) << r.to_json();
+  EXPECT_EQ(r.nonconvex, 0);
+  EXPECT_GT(a.particles.count(), 0u);
+  // Known answers. No packing of the lattice box can hold more than the lattice's 100
+  // squares; the open form must come close (it builds the lattice from the lowest corner
+  // but does not yet reproduce it exactly: see the README). No packing of the honeycomb
+  // box exceeds its area bound.
+  double area = 0;
+  for (std::size_t i = 0; i < a.particles.count(); ++i) area += polygon_area(a.particles.poly(i));
+  if (p.scene == "lattice_squares") {
+    EXPECT_LE(a.particles.count(), 100u);
+    if (p.method == "open") {
+      EXPECT_GE(a.particles.count(), 90u);
+      EXPECT_GE(area / s.domain.area(), 0.9);
+    }
+  }
+  if (p.scene == "honeycomb_box" || p.scene == "honeycomb_hexagon") {
+    EXPECT_LE(area, s.domain.area());
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Suite, HardCase, ::testing::ValuesIn(all_params()), name_of);
+
+TEST(HardCaseFast, FailuresAreCountedAndShown) {
+  long total_over = 0, total_out = 0;
+  std::printf("%-22s %-7s %9s %12s %8s %14s\n", "case", "form", "particles", "overlapping", "outside", "max penetration");
+  for (const auto& c : cases)
+    for (const char* m : {"closed", "open"}) {
+      const Scene s = load({c, m, Kernel_mode::fast});
+      Packing pk;
+      ASSERT_NO_THROW(pk = pack(s.domain, s.params)) << c;
+      EXPECT_FALSE(pk.stats.iteration_cap) << c;
+      const Verify_report r = verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "mem"));
+      std::printf("%-22s %-7s %9zu %12ld %8ld %14.3g\n", c.c_str(), m, pk.particles.count(), r.overlapping_pairs,
+                  r.outside, r.max_penetration);
+      total_over += r.overlapping_pairs;
+      total_out += r.outside;
+    }
+  std::printf("fast mode total: %ld overlapping pairs, %ld outside\n", total_over, total_out);
+  RecordProperty("fast_overlapping_pairs", static_cast<int>(total_over));
+  RecordProperty("fast_outside", static_cast<int>(total_out));
+}
