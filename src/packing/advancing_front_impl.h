@@ -24,6 +24,7 @@
 #include "afpack/domain/partition.h"
 #include "afpack/geometry/contact.h"
 #include "afpack/geometry/gjk.h"
+#include "afpack/geometry/penetration.h"
 #include "afpack/geometry/placement.h"
 #include "afpack/packing/grid.h"
 #include "afpack/packing/packing.h"
@@ -297,6 +298,11 @@ class Front_packer {
   // Unit direction away from the touched elements (0 if they cancel).
   Vec2 away(Vec2 c, int d, int e, int wall) const {
     Vec2 u = Vec2{0, 0};
+    for (int j : m_tiny) {
+      const Vec2 w = c - m_out.particles.center[j];
+      const double l = norm(w);
+      if (l > 0) u = u + (1.0 / l) * w;
+    }
     for (int el : {d, e}) {
       if (el == -2) continue;
       if (el <= -10) {
@@ -312,34 +318,53 @@ class Front_packer {
     return lu > 0 ? (1.0 / lu) * u : Vec2{0, 0};
   }
 
-  bool repair(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+  // Does the particle at c still overlap what it was placed against (d, e, the wall)
+  // or the rounding-size overlaps in m_tiny?
+  bool still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall) {
+    instance(cand, c, m_tmp);
+    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    if (wall >= 0 && crosses(v, wall)) return true;
+    for (int el : {d, e}) {
+      if (el == -2) continue;
+      if (el <= -10) {
+        if (crosses(v, wall_of(el))) return true;
+        continue;
+      }
+      pieces(el, m_pd);
+      for (const Element& x : m_pd) {
+        if (!fast) ++m_out.stats.exact_handoffs;
+        if (polygon_contact<K>(v, x.poly) == Contact_state::overlap) return true;
+      }
+    }
+    for (int j : m_tiny)
+      if (polygon_contact<K>(v, m_out.particles.poly(j)) == Contact_state::overlap) return true;
+    return false;
+  }
+
+  // First nudge the particle away from them by 4 ulp * 2^k; if they surround it (the
+  // directions cancel, as for a lattice cell closing a hole), shrink it by 4 eps * 2^k
+  // instead. Both are far below any tolerance a user sees (< 1e-7 relative).
+  bool repair(Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
     const Vec2 u = away(c, d, e, wall);
-    if (u == Vec2{0, 0}) return false;
     const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius});
-    for (int k = 0; k < tol::repair_max_steps; ++k) {
-      const double step = std::ldexp(4 * DBL_EPSILON * mag, k);
-      const Vec2 c2 = c + step * u;
-      instance(cand, c2, m_tmp);
-      const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
-      bool bad = wall >= 0 && crosses(v, wall);
-      for (int el : {d, e}) {
-        if (el == -2 || bad) continue;
-        if (el <= -10) {
-          bad = crosses(v, wall_of(el));
-          continue;
-        }
-        pieces(el, m_pd);
-        for (const Element& x : m_pd) {
-          if (!fast) ++m_out.stats.exact_handoffs;
-          if (polygon_contact<K>(v, x.poly) == Contact_state::overlap) bad = true;
+    if (!(u == Vec2{0, 0}))
+      for (int k = 0; k < tol::repair_max_steps; ++k) {
+        const Vec2 c2 = c + std::ldexp(4 * DBL_EPSILON * mag, k) * u;
+        if (!still_overlaps(cand, c2, d, e, wall)) {
+          c = c2;
+          ++m_out.stats.rounding_repairs;
+          return true;
         }
       }
-      if (!bad) {
-        c = c2;
+    const double size0 = cand.size;
+    for (int k = 0; k < tol::repair_max_steps; ++k) {
+      cand.resize(size0 * (1 - std::ldexp(4 * DBL_EPSILON, k)));
+      if (!still_overlaps(cand, c, d, e, wall)) {
         ++m_out.stats.rounding_repairs;
         return true;
       }
     }
+    cand.resize(size0);
     return false;
   }
 
@@ -383,7 +408,7 @@ class Front_packer {
   // overlap with d or e only (or with P0's ring when P0 is d or e) comes from rounding
   // the exact touching position: it is repaired once by a nudge, then re-certified.
   // Returns false if the particle is outside; m_over lists overlapped particles.
-  bool certify(const Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
+  bool certify(Candidate& cand, Vec2& c, int d, int e, int wall = -1) {
     // Fast mode cannot afford exact checks against d and e; it keeps a slop instead, a
     // fixed nudge away from them (Box2D's linear slop in spirit), so rounding rarely
     // leaves a placed particle inside its neighbours.
@@ -405,7 +430,17 @@ class Front_packer {
       if (!m_segs_near.empty() && domain_side(m_dom, c) <= 0) outside = true;
       if (outside) return false;
       overlapped(v, c, cand.radius, d, e, m_over);
-      const bool others = std::any_of(m_over.begin(), m_over.end(), [&](int j) { return j != d && j != e; });
+      // Overlaps of rounding size with particles other than d and e (a lattice neighbour
+      // touching at a corner) are repaired too: nudged away from as well.
+      m_tiny.clear();
+      bool others = false;
+      for (int j : m_over) {
+        if (j == d || j == e) continue;
+        if (!fast && penetration_depth(v, m_out.particles.poly(j)) < tol::rounding_depth * cand.radius)
+          m_tiny.push_back(j);
+        else
+          others = true;
+      }
       rounding = rounding || (!m_over.empty() && !others);
       if (!rounding) return true;
       if (others) {  // a real overlap: leave the rounding one in m_over for Fig. 9
@@ -506,7 +541,7 @@ class Front_packer {
   Placement_scratch<K> m_scratch;
   std::vector<Element> m_pd, m_pe;
   std::vector<Vec2> m_tmp;
-  std::vector<int> m_segs_near, m_walls, m_over;
+  std::vector<int> m_segs_near, m_walls, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
   std::vector<Boundary_segment> m_segs;
   std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
   Segment_grid m_seg_grid;

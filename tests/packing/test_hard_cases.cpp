@@ -49,6 +49,27 @@ Scene load(const Param& p) {
 
 class HardCase : public ::testing::TestWithParam<Param> {};
 
+// Independent count: cells of the pointy-top unit honeycomb through the origin whose six
+// vertices lie in the (convex) domain.
+long honeycomb_cells_inside(const Domain& d) {
+  const Ring& r = d.regions[0].outer;
+  auto inside = [&](Vec2 p) {
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (cross(r[(i + 1) % r.size()] - r[i], p - r[i]) < -1e-9) return false;
+    return true;
+  };
+  long n = 0;
+  for (int i = -40; i <= 40; ++i)
+    for (int j = -40; j <= 40; ++j) {
+      const Vec2 c{std::sqrt(3.0) * (i + 0.5 * j), 1.5 * j};
+      bool all = true;
+      for (int k = 0; k < 6 && all; ++k)
+        all = inside(c + Vec2{std::cos((30 + 60 * k) * M_PI / 180), std::sin((30 + 60 * k) * M_PI / 180)});
+      n += all;
+    }
+  return n;
+}
+
 }  // namespace
 
 TEST_P(HardCase, CertifiedBoundedAndDeterministic) {
@@ -65,22 +86,19 @@ TEST_P(HardCase, CertifiedBoundedAndDeterministic) {
   EXPECT_EQ(r.outside, 0) << r.to_json();
   EXPECT_EQ(r.nonconvex, 0);
   EXPECT_GT(a.particles.count(), 0u);
-  // Known answers. No packing of the lattice box can hold more than the lattice's 100
-  // squares; the open form must come close (it builds the lattice from the lowest corner
-  // but does not yet reproduce it exactly: see the README). No packing of the honeycomb
-  // box exceeds its area bound.
+  // Known answers (lattices): the open form builds the square lattice from the lowest
+  // corner; the closed form grows the honeycomb from three cells at the domain's centre,
+  // filling every lattice cell that fits in the domain.
   double area = 0;
   for (std::size_t i = 0; i < a.particles.count(); ++i) area += polygon_area(a.particles.poly(i));
-  if (p.scene == "lattice_squares") {
-    EXPECT_LE(a.particles.count(), 100u);
-    if (p.method == "open") {
-      EXPECT_GE(a.particles.count(), 90u);
-      EXPECT_GE(area / s.domain.area(), 0.9);
-    }
+  if (p.scene == "lattice_squares" && p.method == "open") {
+    EXPECT_EQ(a.particles.count(), 100u);  // 10 x 10
+    EXPECT_NEAR(area / s.domain.area(), 1.0, 1e-8);
   }
-  if (p.scene == "honeycomb_box" || p.scene == "honeycomb_hexagon") {
-    EXPECT_LE(area, s.domain.area());
+  if (p.scene == "honeycomb_hexagon" && p.method == "closed") {
+    EXPECT_EQ(static_cast<long>(a.particles.count()), honeycomb_cells_inside(s.domain));
   }
+  EXPECT_LE(area, s.domain.area() * (1 + 1e-12));
 }
 
 INSTANTIATE_TEST_SUITE_P(Suite, HardCase, ::testing::ValuesIn(all_params()), name_of);

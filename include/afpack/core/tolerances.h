@@ -19,6 +19,10 @@ constexpr int repair_max_steps = 24;
 /// magnitude) away from the two elements it touches, so that double rounding of the
 /// touching position rarely makes it overlap them. 64 eps ~ 1.4e-14.
 constexpr double fast_slop = 64 * 2.220446049250313e-16;
+/// An overlap shallower than this (relative to the particle size) with a particle the
+/// candidate was not placed against is a rounding artefact (lattice neighbours meeting
+/// at a corner) and is repaired by a nudge, not treated as a blocked position.
+constexpr double rounding_depth = 1e-10;
 /// Front window (nodes each way) searched for an overlapped particle to apply the
 /// Feng-Han-Owen front update (Fig. 9). Overlaps farther away close the segment.
 constexpr int front_window = 64;
