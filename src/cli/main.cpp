@@ -176,6 +176,7 @@ int cmd_pack(int argc, char** argv) {
                 {"front_updates", st.front_updates}, {"dead_segments", st.dead_segments},
                 {"rounding_repairs", st.rounding_repairs}, {"exact_handoffs", st.exact_handoffs},
                 {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap}};
+  r["front_length"] = pk.front_length;  // [particles placed, front nodes] samples
   r["time_s"] = st.time_s;
   r["verify_time_s"] = vr.time_s;
   const std::string report = r.dump(2) + "\n";

@@ -39,23 +39,35 @@ bool interior_point(Poly_view p, Vec2& out) {
 }
 
 // Distance between two disjoint convex polygons: attained from a vertex to an edge.
+// The pairs are ranked in double; the two nearest are re-measured in long double, which
+// resolves gaps far below double's resolution at the coordinates' magnitude.
 double vertex_edge_gap(Poly_view a, Poly_view b) {
-  long double best = HUGE_VALL;
+  struct Cand { double d2; Vec2 v, p, q; };
+  Cand c1{HUGE_VAL, {}, {}, {}}, c2 = c1;
   auto scan = [&](Poly_view x, Poly_view y) {
-    for (int i = 0; i < x.n; ++i)
-      for (int k = 0; k < y.n; ++k) {
-        const Vec2 p = y[k], q = y[(k + 1) % y.n];
-        const long double tx = (long double)q.x - p.x, ty = (long double)q.y - p.y;
-        const long double px = (long double)x[i].x - p.x, py = (long double)x[i].y - p.y;
-        long double u = (px * tx + py * ty) / (tx * tx + ty * ty);
-        u = u < 0 ? 0 : (u > 1 ? 1 : u);
-        const long double dx = px - u * tx, dy = py - u * ty;
-        best = std::min(best, dx * dx + dy * dy);
+    for (int k = 0; k < y.n; ++k) {
+      const Vec2 p = y[k], q = y[(k + 1) % y.n], t = q - p;
+      const double l2 = norm2(t);
+      for (int i = 0; i < x.n; ++i) {
+        const Vec2 w = x[i] - p;
+        const double u = dot(w, t);
+        const double d2 = u <= 0 ? norm2(w) : (u >= l2 ? norm2(x[i] - q) : cross(t, w) * cross(t, w) / l2);
+        if (d2 < c1.d2) { c2 = c1; c1 = {d2, x[i], p, q}; }
+        else if (d2 < c2.d2) c2 = {d2, x[i], p, q};
       }
+    }
   };
   scan(a, b);
   scan(b, a);
-  return static_cast<double>(std::sqrt(best));
+  auto exact_ish = [](const Cand& c) {
+    const long double tx = (long double)c.q.x - c.p.x, ty = (long double)c.q.y - c.p.y;
+    const long double px = (long double)c.v.x - c.p.x, py = (long double)c.v.y - c.p.y;
+    long double u = (px * tx + py * ty) / (tx * tx + ty * ty);
+    u = u < 0 ? 0 : (u > 1 ? 1 : u);
+    const long double dx = px - u * tx, dy = py - u * ty;
+    return static_cast<double>(std::sqrt(dx * dx + dy * dy));
+  };
+  return std::min(exact_ish(c1), c2.d2 < HUGE_VAL ? exact_ish(c2) : HUGE_VAL);
 }
 
 std::string jstr(const std::string& s) {
