@@ -48,13 +48,13 @@ void near_collinear_overlap(const typename K::Point_2& a0, const typename K::Poi
   const Vec2 p{CGAL::to_double(a0.x()), CGAL::to_double(a0.y())}, q{CGAL::to_double(a1.x()), CGAL::to_double(a1.y())};
   const Vec2 u{CGAL::to_double(b0.x()), CGAL::to_double(b0.y())}, v{CGAL::to_double(b1.x()), CGAL::to_double(b1.y())};
   const Vec2 t = q - p, w = v - u;
-  const double lt = norm(t), lw = norm(w);
-  if (!(lt > 0) || !(lw > 0)) return;
+  constexpr double rel2 = 1e-24;  // (1e-12)^2: squared tests, no square roots
+  const double lt2 = norm2(t), lw2 = norm2(w), cw = cross(t, w);
+  if (!(lt2 > 0) || !(lw2 > 0) || cw * cw > rel2 * lt2 * lw2) return;  // not parallel
+  const double m2 = std::max(lt2, lw2), c0 = cross(t, u - p), c1 = cross(t, v - p);
+  if (c0 * c0 > rel2 * lt2 * m2 || c1 * c1 > rel2 * lt2 * m2) return;  // not on one line
+  const double s0 = dot(u - p, t) / lt2, s1 = dot(v - p, t) / lt2;
   constexpr double rel = 1e-12;
-  if (std::fabs(cross(t, w)) > rel * lt * lw) return;                    // not parallel
-  if (std::fabs(cross(t, u - p)) > rel * lt * std::max(lt, lw)) return;  // not on one line
-  if (std::fabs(cross(t, v - p)) > rel * lt * std::max(lt, lw)) return;
-  const double s0 = dot(u - p, t) / (lt * lt), s1 = dot(v - p, t) / (lt * lt);
   const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
   if (!(hi - lo > rel)) return;  // no overlap of positive length
   const typename K::Point_2 e0(p.x + lo * t.x, p.y + lo * t.y), e1(p.x + hi * t.x, p.y + hi * t.y);
