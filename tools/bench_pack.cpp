@@ -1,5 +1,5 @@
 // Million-particle benchmark (issue 4), run by hand, never by ctest:
-//   build/tools/bench_pack [N=1000000] [kernel=fast]     the shape table, both forms
+//   build/tools/bench_pack [--repeat R] [N=1000000] [kernel=fast]   the shape table, both forms
 //   build/tools/bench_pack --scaling [kernel=fast] [N1,N2,..]  hexagons, open form, at
 //                                                        1e4,1e5,1e6 (or the given N)
 // The paper's setting: size uniform in [1.0, 1.2], rotation uniform in [0, 360), a square
@@ -83,8 +83,21 @@ Result run_case(const Case& c, const std::string& form, long target, Kernel_mode
   return r;
 }
 
-// Runs the case in a child so that VmHWM is the case's own.
+// Runs the case in a child so that VmHWM is the case's own; with repeat > 1 the case is
+// packed that many times and the fastest packing time is kept (this VM's timings vary
+// by +-25% between runs; the packings themselves are identical).
+Result isolated_once(const Case& c, const std::string& form, long target, Kernel_mode k);
+int g_repeat = 1;
 Result isolated(const Case& c, const std::string& form, long target, Kernel_mode k) {
+  Result best = isolated_once(c, form, target, k);
+  for (int i = 1; i < g_repeat; ++i) {
+    const Result r = isolated_once(c, form, target, k);
+    best.time = std::min(best.time, r.time);
+    best.verify_time = std::min(best.verify_time, r.verify_time);
+  }
+  return best;
+}
+Result isolated_once(const Case& c, const std::string& form, long target, Kernel_mode k) {
   int fd[2];
   if (pipe(fd) != 0) std::exit(1);
   const pid_t pid = fork();
@@ -129,12 +142,14 @@ int main(int argc, char** argv) {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--scaling")) scaling = true;
+    else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) g_repeat = std::max(1, std::atoi(argv[++i]));
     else args.push_back(argv[i]);
   }
   const long n = !scaling && !args.empty() ? std::atol(args[0].c_str()) : 1000000;
   const std::string km = args.size() > (scaling ? 0u : 1u) ? args[scaling ? 0 : 1] : "fast";
   const Kernel_mode k = parse_kernel_mode(km, "kernel");
-  std::printf("kernel %s, size U[1.0, 1.2], rotation U[0, 360), square box, one core\n\n", km.c_str());
+  std::printf("kernel %s, size U[1.0, 1.2], rotation U[0, 360), square box, one core, best of %d\n\n", km.c_str(),
+              g_repeat);
   header();
   if (scaling) {
     const Case hex{"hexagon", {spec("hexagon", make_regular(6))}};

@@ -503,25 +503,20 @@ class Front_packer {
   bool bridge_wall(int dn, int en, int& a, int& b) {
     const int we = wall_elem(m_fb_wall);
     const int el_node = m_fb_el == m_nodes[dn].elem ? dn : en;
-    int k = dn;
-    for (int i = 0; i <= tol::front_window && m_nodes[k].alive; ++i, k = m_nodes[k].prev) {
-      if (m_nodes[k].elem == we) {  // wall before the segment: wall -> n -> el
-        if (k == el_node || !only_walls_between(k, el_node)) return false;
-        a = k;
-        b = el_node;
-        return true;
+    // Walk back from d (wall -> n -> el) or forward from e (el -> n -> wall).
+    for (const bool back : {true, false}) {
+      int k = back ? dn : en;
+      for (int i = 0; i <= tol::front_window && m_nodes[k].alive; ++i) {
+        if (m_nodes[k].elem == we) {
+          const int from = back ? k : el_node, to = back ? el_node : k;
+          if (k == el_node || !only_walls_between(from, to)) return false;
+          a = from;
+          b = to;
+          return true;
+        }
+        if ((back ? m_nodes[k].prev : m_nodes[k].next) == (back ? en : dn)) break;
+        k = back ? m_nodes[k].prev : m_nodes[k].next;
       }
-      if (m_nodes[k].prev == en) break;
-    }
-    k = en;
-    for (int i = 0; i <= tol::front_window && m_nodes[k].alive; ++i, k = m_nodes[k].next) {
-      if (m_nodes[k].elem == we) {  // wall after the segment: el -> n -> wall
-        if (k == el_node || !only_walls_between(el_node, k)) return false;
-        a = el_node;
-        b = k;
-        return true;
-      }
-      if (m_nodes[k].next == dn) break;
     }
     return false;
   }

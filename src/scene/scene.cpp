@@ -87,6 +87,19 @@ class Obj {
   const std::string& m_src;
 };
 
+// Runs f, prefixing an Input_error from a shape or primitive maker (which knows no
+// field names) with the scene file and the field path.
+template <class F>
+auto in_context(const std::string& src, const std::string& path, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const Input_error& e) {
+    const std::string m = e.what();
+    if (m.rfind(src, 0) == 0) throw;
+    throw Input_error(src + ": " + path + ": " + m);
+  }
+}
+
 // ---- distributions ----------------------------------------------------------------
 Distribution parse_distribution(const Obj& parent, const std::string& key, bool angle) {
   const json& j = parent.raw(key);
@@ -133,7 +146,7 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
       s.has_size = true;
     }
   };
-  try {
+  in_context(src, path, [&] {
     if (type == "regular") {
       Obj o(j, path, src, {"type", "vertices", "fraction", "size"});
       const long n = o.integer("vertices", 3, 1000);
@@ -182,11 +195,7 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
       throw Input_error(src + ": " + path + ".type: unknown shape '" + type +
                         "' (regular, rectangle, polygon, random_convex, ellipse, superellipse)");
     }
-  } catch (const Input_error& e) {
-    const std::string m = e.what();
-    if (m.rfind(src, 0) == 0) throw;
-    throw Input_error(src + ": " + path + ": " + m);
-  }
+  });
   return s;
 }
 
@@ -196,7 +205,7 @@ Ring parse_primitive(const json& j, const std::string& path, const std::string& 
     throw Input_error(src + ": " + path + ": needs a \"type\" (rectangle, regular, circle, ellipse, superellipse)");
   const std::string type = j["type"].get<std::string>();
   Ring r;
-  try {
+  in_context(src, path, [&] {
     if (type == "rectangle") {
       Obj o(j, path, src, {"type", "width", "height", "origin"});
       const double w = o.positive("width"), h = o.positive("height");
@@ -240,11 +249,7 @@ Ring parse_primitive(const json& j, const std::string& path, const std::string& 
       throw Input_error(src + ": " + path + ".type: unknown primitive '" + type +
                         "' (rectangle, regular, circle, ellipse, superellipse)");
     }
-  } catch (const Input_error& e) {
-    const std::string m = e.what();
-    if (m.rfind(src, 0) == 0) throw;
-    throw Input_error(src + ": " + path + ": " + m);
-  }
+  });
   return r;
 }
 
