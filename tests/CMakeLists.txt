@@ -19,4 +19,5 @@ afpack_test(test_geometry geometry/test_contact.cpp geometry/test_placement.cpp 
 afpack_test(test_scene scene/test_scene_errors.cpp scene/test_domain.cpp)
 afpack_test(test_packing packing/test_verify.cpp packing/test_closed_form.cpp)
 afpack_test(test_hard_cases packing/test_hard_cases.cpp)
+afpack_test(test_open_form packing/test_open_form.cpp)
 add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:afpack> ${PROJECT_SOURCE_DIR}/data)

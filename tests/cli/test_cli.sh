@@ -25,4 +25,12 @@ head -n 1 "$tmp/o/particles.wkt" > "$tmp/bad.wkt"; head -n 1 "$tmp/o/particles.w
 check verify-overlap 1 '"overlapping_pairs": 1' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/bad.wkt"
 echo "POLYGON((0 0, 1 0))" > "$tmp/broken.wkt"
 check verify-bad-input 2 "broken.wkt:1:" "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/broken.wkt"
+# bench-accuracy: one row per kernel; filtered and exact certified by the exact verifier.
+out="$("$bin" bench-accuracy "$data/default.json" --max-particles 200 2>&1)"
+for k in fast filtered exact; do grep -q "^| $k |" <<<"$out" || { echo "FAIL: bench-accuracy has no $k row: $out"; fail=1; }; done
+for k in filtered exact; do
+  ov="$(grep "^| $k |" <<<"$out" | awk -F'|' '{gsub(/ /,"",$7); gsub(/ /,"",$8); print $7 $8}')"
+  [ "$ov" = "00" ] || { echo "FAIL: bench-accuracy $k overlapping/outside = $ov"; fail=1; }
+done
+check open-method 0 '"method": "open"' "$bin" pack "$data/default.json" --out "$tmp/o2" --max-particles 200 --method open
 exit $fail

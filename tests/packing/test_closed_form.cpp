@@ -25,6 +25,18 @@ class PaperScene : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
+TEST_P(PaperScene, OpenFormIsCertifiedToo) {  // Fig. 17 and the data/ domains
+  Scene s = load_scene(data + "paper/" + GetParam() + ".json");
+  s.params.method = "open";
+  const Packing pk = pack(s.domain, s.params);
+  const Verify_report r = certify(s.domain, pk.particles);
+  EXPECT_TRUE(r.certified()) << r.to_json();
+  EXPECT_FALSE(pk.stats.iteration_cap);
+  double area = 0;
+  for (std::size_t i = 0; i < pk.particles.count(); ++i) area += polygon_area(pk.particles.poly(i));
+  EXPECT_GT(area / s.domain.area(), GetParam() == "fig16_triangle" ? 0.5 : 0.6) << GetParam();
+}
+
 TEST_P(PaperScene, FilteredPackingIsCertifiedAndDense) {
   Scene s = load_scene(data + "paper/" + GetParam() + ".json");
   const Packing pk = pack(s.domain, s.params);
@@ -43,7 +55,7 @@ INSTANTIATE_TEST_SUITE_P(Data, PaperScene,
                          ::testing::Values("fig16_triangle", "fig16_rectangle", "fig16_pentagon", "fig16_hexagon",
                                            "fig16_heptagon", "fig16_mixed", "ib_triangle", "ib_rectangle",
                                            "ib_horseshoe", "ib_circle", "eb_rectangle", "eb_circle",
-                                           "eb_superellipse"));
+                                           "eb_superellipse", "fig15_lifting_on", "fig15_lifting_off"));
 
 TEST(ClosedForm, BoundaryFitsTouchTheBoundary) {  // Alg. 4
   for (const char* name : {"eb_circle", "eb_superellipse", "fig16_pentagon"}) {
