@@ -188,7 +188,9 @@ int cmd_pack(int argc, char** argv) {
   if (!svg.empty()) stage.add("packing.svg", svg);
   stage.add("report.json", report);
   stage.commit();
-  std::cout << report;
+  nlohmann::ordered_json shown = r;  // the front-length series stays in the file only
+  shown.erase("front_length");
+  std::cout << shown.dump(2) << "\n";
   return vr.certified() ? 0 : 1;
 }
 
