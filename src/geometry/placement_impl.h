@@ -86,12 +86,22 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   mark(l2, left2);
   thread_local std::vector<CGAL::Bbox_2> box2;
   box2.clear();
+  // Whole-locus boxes: an edge of one locus outside the other's box meets nothing.
+  CGAL::Bbox_2 all1 = l1[0].bbox(), all2 = l2[0].bbox();
+  for (const P& q : l1) all1 += q.bbox();
+  for (const P& q : l2) all2 += q.bbox();
+  auto grow = [](const CGAL::Bbox_2& b) {
+    const double g = 1e-12 * (b.xmax() - b.xmin() + b.ymax() - b.ymin() + std::fabs(b.xmin()) + std::fabs(b.ymin()));
+    return CGAL::Bbox_2(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
+  };
+  all1 = grow(all1);
+  all2 = grow(all2);
   // Boxes grown by 1e-12 of their size and position, so that nearly collinear edges a
   // few ulps apart still meet the box test.
   for (int j = 0; j < m; ++j) {
-    const CGAL::Bbox_2 b = l2[j].bbox() + l2[(j + 1) % m].bbox();
-    const double g = 1e-12 * (b.xmax() - b.xmin() + b.ymax() - b.ymin() + std::fabs(b.xmin()) + std::fabs(b.ymin()));
-    box2.push_back(CGAL::Bbox_2(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g));
+    const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[(j + 1) % m].bbox());
+    // An edge outside the other locus's box, or wholly left of the side line, is skipped.
+    box2.push_back(CGAL::do_overlap(b, all1) && !(left2[j] && left2[(j + 1) % m]) ? b : CGAL::Bbox_2());
   }
   auto do_int = K().do_intersect_2_object();
   auto inter = K().intersect_2_object();
@@ -101,10 +111,11 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
     const P& p0 = l1[i];
     const P& p1 = l1[i1];
     const CGAL::Bbox_2 b1 = p0.bbox() + p1.bbox();
+    if (!CGAL::do_overlap(b1, all2)) continue;
     const S s1(p0, p1);
     for (int j = 0; j < m; ++j) {
       const int j1 = (j + 1) % m;
-      if ((left2[j] && left2[j1]) || !CGAL::do_overlap(b1, box2[j])) continue;
+      if (!CGAL::do_overlap(b1, box2[j])) continue;  // an empty box never overlaps
       const S s2(l2[j], l2[j1]);
       // Nearly collinear overlapping edges (a lattice whose coordinates were rounded):
       // their overlap's end points are candidates too, as they would be exactly.

@@ -537,6 +537,8 @@ class Front_packer {
   std::vector<Element> m_pd, m_pe;
   std::vector<Vec2> m_tmp;
   std::vector<int> m_segs_near, m_walls, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
+  std::vector<unsigned> m_mark;  // per particle: == m_stamp when in m_over
+  unsigned m_stamp = 0;
   std::vector<Boundary_segment> m_segs;
   std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
   Segment_grid m_seg_grid;
@@ -875,9 +877,12 @@ Packing Front_packer<K>::run() {
       }
       // Fig. 9B-D: the nearest overlapped front node after e and before d, within the window.
       cand.resize(size0);
+      ++m_stamp;  // m_mark[j] == m_stamp: particle j is overlapped (O(1) front search)
+      if (m_mark.size() < m_out.particles.count()) m_mark.resize(m_out.particles.count() + 1024, 0);
+      for (int j : m_over) m_mark[j] = m_stamp;
       auto hit = [&](int node) {
         const int el = m_nodes[node].elem;
-        return el >= 0 && std::find(m_over.begin(), m_over.end(), el) != m_over.end();
+        return el >= 0 && m_mark[el] == m_stamp;
       };
       // The two searches cover disjoint halves of the loop, so 9D means two nodes.
       int after = -1, before = -1;
