@@ -145,14 +145,12 @@ TEST(Placement, CollinearOverlapPicksTheDocumentedPoint) {
   const auto c2 = place<EK>(Element::polygon(pv(sq4), {4, 0}), Element::polygon(pv(sq), {0, 0}), pv(sq), s);
   ASSERT_TRUE(c2.has_value());
   EXPECT_EQ(*c2, EK::Point_2(2, 0));
-  // With a wider gap the shared piece is only x = 2.5, y in [-2, -0.5] ... none: loci
-  // [-2,2]^2 and [3,7]x[-2,2] are disjoint along x, so the squares are too far apart
-  // side by side, and the solutions lie off the line: right of (0,0) -> (5,0) is y < 0.
+  // Farther apart (centres 5 apart, loci [-2,2]^2 and [3,7]x[-2,2]) the loci do not
+  // meet at all: the squares are too far apart to be bridged by one.
   const std::vector<Vec2> sq5{{4, -1}, {6, -1}, {6, 1}, {4, 1}};
   EXPECT_FALSE(place<EK>(Element::polygon(pv(sq), {0, 0}), Element::polygon(pv(sq5), {5, 0}), pv(sq), s).has_value());
-  // A diagonal neighbour: the loci [-2,2]^2 and [0,4]x[-4,0] cross at (2,0) and (0,-2);
-  // right of (0,0) -> (2,-2) is the side of (0,-2)... both lie on the closed right side?
-  // (2,0): cross((2,-2),(2,0)) = 4 > 0 is left; (0,-2): -4 < 0 is right. So (0,-2).
+  // A diagonal neighbour at (2,-2): the loci [-2,2]^2 and [0,4]x[-4,0] cross at (2,0)
+  // and (0,-2); (0,-2) is right of (0,0) -> (2,-2), (2,0) is left of it.
   const std::vector<Vec2> sqd{{1, -3}, {3, -3}, {3, -1}, {1, -1}};
   const auto c3 = place<EK>(Element::polygon(pv(sq), {0, 0}), Element::polygon(pv(sqd), {2, -2}), pv(sq), s);
   ASSERT_TRUE(c3.has_value());
