@@ -1,0 +1,206 @@
+// The advancing front near the domain boundary: containment, distances to the
+// boundary lines (Eq. 6-10), Alg. 4 bisection with the corner re-check (Fig. 10), the
+// inscribed-circle shortcut (Eq. 17-18), and the fall-back placement against a wall
+// (Fig. 4B). Member definitions of Front_packer; included by advancing_front_impl.h.
+#pragma once
+
+namespace afpack::detail {
+
+// Boundary segments whose bbox cells meet the particle's disc, deduplicated.
+template <class K>
+void Front_packer<K>::near_segments(Vec2 c, double r, std::vector<int>& out) {
+  out.clear();
+  m_seg_grid.query(c, r, [&](int s) { out.push_back(s); });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+// Does the particle cross segment s (interiors meet)? Filter first, then exact.
+template <class K>
+bool Front_packer<K>::crosses(Poly_view v, int s) {
+  const Boundary_segment& b = m_segs[s];
+  if (strictly_left_of_line(v, b.a, b.b)) return false;
+  const Vec2 two[2] = {b.a, b.b};
+  if (separated_along(v, Poly_view{two, 2}, b.b - b.a) || separated_along(Poly_view{two, 2}, v, b.b - b.a) ||
+      separated_along(v, Poly_view{two, 2}, b.a - b.b) || separated_along(Poly_view{two, 2}, v, b.a - b.b))
+    return false;
+  if (!fast) ++m_out.stats.exact_handoffs;
+  return polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap;
+}
+
+// The particle lies in the closed domain: no boundary segment crosses its interior and
+// its reference point is inside (then its whole interior is, being connected).
+template <class K>
+bool Front_packer<K>::contained(Poly_view v, Vec2 c, double r) {
+  near_segments(c, r, m_segs_near);
+  // No boundary within the circumscribed disc: the particle touches d (inside), so the
+  // whole disc is inside. (The first particle is checked with domain_side directly.)
+  if (m_segs_near.empty()) return true;
+  for (int s : m_segs_near)
+    if (crosses(v, s)) return false;
+  return domain_side(m_dom, c) > 0;
+}
+
+// Eq. 6 signed distance from the particle to the line of segment s, if the particle is
+// in its active area (Eq. 8-10); +inf otherwise.
+template <class K>
+double Front_packer<K>::line_distance(Poly_view v, int s) const {
+  const Boundary_segment& b = m_segs[s];
+  const Vec2 t = b.b - b.a;
+  const double len = norm(t);
+  const Vec2 n{-t.y / len, t.x / len};  // inner normal: domain on the left
+  double dmin = HUGE_VAL, pmin = HUGE_VAL, pmax = -HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) {
+    dmin = std::min(dmin, dot(v[i] - b.a, n));
+    const double p = dot(v[i] - b.a, t) / len;
+    pmin = std::min(pmin, p);
+    pmax = std::max(pmax, p);
+  }
+  if (pmax < 0 || pmin > len) return HUGE_VAL;
+  return dmin;
+}
+
+// Alg. 4: bisection on the size so that the particle touches d, e and segment s.
+// Returns ok with cand resized and c placed, gap to s in [0, fit_gap * size].
+template <class K>
+typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound) {
+  ++m_out.stats.boundary_fits;
+  auto eval = [&](double lam, Vec2& at, double& dist) {
+    cand.resize(lam);
+    if (!place_on(d, e, cand, at)) return false;
+    instance(cand, at, m_tmp);
+    dist = line_distance({m_tmp.data(), (int)m_tmp.size()}, s);
+    return true;
+  };
+  const double lam_n = cand.size;
+  double d1;
+  Vec2 at = c;
+  instance(cand, c, m_tmp);
+  d1 = line_distance({m_tmp.data(), (int)m_tmp.size()}, s);
+  const double tau1 = tol::fit_gap * cand.size;
+  double a, b;
+  Vec2 ca = c;
+  if (d1 >= 0 && d1 <= tau1) return Fit::ok;
+  if (d1 < 0) {
+    b = lam_n;
+    double d2;
+    if (!eval(lo_bound, at, d2) || d2 < 0) return Fit::reject;  // even lambda_l overlaps
+    a = lo_bound;
+    ca = at;
+    if (d2 <= tol::fit_gap * lo_bound) { c = at; return Fit::ok; }
+  } else {
+    if (!m_p.grow_to_boundary) return Fit::ok;
+    a = lam_n;
+    double d2;
+    if (!eval(hi_bound, at, d2)) { cand.resize(lam_n); return Fit::ok; }
+    if (d2 >= 0) { cand.resize(lam_n); return Fit::ok; }  // lambda_u does not reach: keep lambda_n
+    b = hi_bound;
+  }
+  for (int k = 0; k < tol::fit_max_steps && b - a > tol::fit_lambda * b; ++k) {
+    const double lam = 0.5 * (a + b);
+    double d3;
+    if (!eval(lam, at, d3) || d3 < 0) { b = lam; continue; }
+    a = lam;
+    ca = at;
+    if (d3 <= tol::fit_gap * lam) break;
+  }
+  cand.resize(a);
+  c = ca;
+  return Fit::ok;
+}
+
+// Walls that are d or e, and P0's ring when P0 is d or e: the particle touches them by
+// construction, so they are neither fitted against nor, up to rounding, a containment
+// failure.
+template <class K>
+bool Front_packer<K>::touches_by_construction(int s, int d, int e) const {
+  if (s == wall_of(d) || s == wall_of(e)) return true;
+  return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
+}
+
+// Boundary treatment of a placed candidate (Alg. 6 step 4b, Fig. 10, Eq. 17-18):
+// fit to the most penetrated boundary line, then re-check the others (corners),
+// each re-fit only shrinking. With grow_to_boundary, a clear particle whose line is
+// within reach is grown to touch it (Alg. 4, branch d1 > 0).
+template <class K>
+typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted) {
+  fitted = false;
+  const Shape_spec& spec = m_p.particles.shapes[cand.shape];
+  const Distribution& sd = spec.has_size ? spec.size : m_p.particles.size;
+  const double lo = m_p.lambda_l > 0 ? m_p.lambda_l : sd.min;  // §3.5.2: lambda_l = lambda_min
+  const double hi = m_p.lambda_u > 0 ? m_p.lambda_u : sd.max;  // lambda_u = lambda_max
+  const double reach = cand.radius * (std::max(hi, cand.size) / cand.size);
+  if (norm(c - m_c0) + reach < m_r_eb) return Fit::ok;  // Eq. 18
+  double upper = hi;
+  for (int round = 0; round <= tol::fit_max_lines; ++round) {
+    instance(cand, c, m_tmp);
+    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    near_segments(c, reach, m_segs_near);
+    int target = -1;
+    double td = HUGE_VAL;
+    bool crossing = false;
+    for (int s : m_segs_near) {
+      if (touches_by_construction(s, d, e)) continue;
+      const double dist = line_distance(v, s);
+      if (dist == HUGE_VAL) continue;
+      if (dist < 0 && crosses(v, s)) {
+        if (!crossing || dist < td) { target = s; td = dist; }
+        crossing = true;
+      } else if (!crossing && round == 0 && m_p.grow_to_boundary && dist >= 0 && dist < td) {
+        target = s;
+        td = dist;
+      }
+    }
+    if (target < 0 || (!crossing && round > 0)) return Fit::ok;
+    // Without the lifting fix (Fig. 14A) the open form behaves as the earlier AFA: a
+    // particle crossing a wall of the front is not fitted (Eq. 19, Alg. 4) but re-placed
+    // against its neighbour and that wall, which lifts the ends of the layers.
+    if (crossing && m_open && !m_p.lifting_fix && m_segs[target].ring == 0) return Fit::reject;
+    if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper) == Fit::reject)
+      return Fit::reject;
+    instance(cand, c, m_tmp);
+    const double gap = line_distance({m_tmp.data(), (int)m_tmp.size()}, target);
+    fitted = fitted || (gap >= 0 && gap <= 1e-9 * cand.size);
+    upper = cand.size;
+  }
+  return Fit::reject;  // still crossing after fit_max_lines re-fits
+}
+
+// When the front segment's particle cannot be fitted near the boundary, place it
+// against one of the two front particles and the nearest boundary line instead
+// (Fig. 4B), on the front's empty side: this fills the gaps the bisection leaves.
+template <class K>
+bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c) {
+  near_segments(c0, 2 * cand.radius, m_walls);
+  if (m_walls.empty()) return false;
+  instance(cand, c0, m_tmp);
+  std::vector<std::pair<double, int>> order;
+  for (int s : m_walls) order.push_back({line_distance({m_tmp.data(), (int)m_tmp.size()}, s), s});
+  std::sort(order.begin(), order.end());
+  const Vec2 rd = ref(d, e), re = ref(e, d);
+  for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
+    const int w = order[k].second;
+    const Vec2 two[2] = {m_segs[w].a, m_segs[w].b};
+    for (int el : {d, e}) {
+      if (el <= -10 || wall_of(el) == w) continue;  // against particles (or P0) only
+      pieces(el, m_pd);
+      for (const Element& x : m_pd)
+        for (int flip = 0; flip < 2; ++flip) {
+          const auto pc = flip ? place<K>(Element::segment(two), x, cand.view(), m_scratch)
+                               : place<K>(x, Element::segment(two), cand.view(), m_scratch);
+          if (!pc) continue;
+          Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+          if (cross(re - rd, q - rd) >= 0) continue;  // not on the front's empty side
+          if (certify(cand, q, el, -2, w) && m_over.empty()) {
+            c = q;
+            m_fb_el = el;
+            m_fb_wall = w;
+            return true;
+          }
+        }
+    }
+  }
+  return false;
+}
+
+}  // namespace afpack::detail

@@ -1,0 +1,166 @@
+// Certifying a candidate particle: overlapped neighbours (Fig. 13 broad phase, GJK or
+// proven filter + exact SAT), and the deterministic repair of rounding overlaps.
+// Member definitions of Front_packer; included by advancing_front_impl.h.
+#pragma once
+
+namespace afpack::detail {
+
+// Overlapped particles of the candidate at its vertices v (Fig. 13 broad phase, then
+// GJK in fast mode, proven filter + exact SAT otherwise). d and e are skipped in fast
+// mode: they touch by construction and double GJK cannot tell touch from overlap.
+template <class K>
+void Front_packer<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out) {
+  out.clear();
+  const auto& ps = m_out.particles;
+  m_grid.query(c, r + m_rmax, [&](int j) {
+    const double rr = (r + ps.radius[j]) * (1 + tol::broad_margin);
+    if (norm2(ps.center[j] - c) > rr * rr) return;
+    const Poly_view w = ps.poly(j);
+    if (fast) {
+      if (j == d || j == e) return;
+      if (gjk_distance(v, w).overlap) out.push_back(j);
+      return;
+    }
+    if (separated_along(v, w, ps.center[j] - c) || separated_along(w, v, c - ps.center[j])) return;
+    ++m_out.stats.exact_handoffs;
+    if (polygon_contact<K>(v, w) == Contact_state::overlap) out.push_back(j);
+  });
+}
+
+// Rounding may push a particle placed exactly against d and e (and a wall) a few ulps
+// into them. Nudge it away from all of them (the sum of the unit directions from their
+// references, a wall's inner normal), 4 ulp * 2^k of the coordinate magnitude, until
+// none overlaps. d or e == -2: no element.
+template <class K>
+Vec2 Front_packer<K>::inner_normal(int s) const {
+  const Vec2 t = m_segs[s].b - m_segs[s].a;
+  return (1.0 / norm(t)) * Vec2{-t.y, t.x};
+}
+
+// Unit direction away from the touched elements (0 if they cancel).
+template <class K>
+Vec2 Front_packer<K>::away(Vec2 c, int d, int e, int wall) const {
+  Vec2 u = Vec2{0, 0};
+  for (int j : m_tiny) {
+    const Vec2 w = c - m_out.particles.center[j];
+    const double l = norm(w);
+    if (l > 0) u = u + (1.0 / l) * w;
+  }
+  for (int el : {d, e}) {
+    if (el == -2) continue;
+    if (el <= -10) {
+      if (wall_of(el) != wall) u = u + inner_normal(wall_of(el));
+      continue;
+    }
+    const Vec2 w = c - ref(el);
+    const double l = norm(w);
+    if (l > 0) u = u + (1.0 / l) * w;
+  }
+  if (wall >= 0) u = u + inner_normal(wall);
+  const double lu = norm(u);
+  return lu > 0 ? (1.0 / lu) * u : Vec2{0, 0};
+}
+
+// Does the particle at c still overlap what it was placed against (d, e, the wall)
+// or the rounding-size overlaps in m_tiny?
+template <class K>
+bool Front_packer<K>::still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall) {
+  instance(cand, c, m_tmp);
+  const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+  if (wall >= 0 && crosses(v, wall)) return true;
+  for (int el : {d, e}) {
+    if (el == -2) continue;
+    if (el <= -10) {
+      if (crosses(v, wall_of(el))) return true;
+      continue;
+    }
+    pieces(el, m_pd);
+    for (const Element& x : m_pd) {
+      if (!fast) ++m_out.stats.exact_handoffs;
+      if (polygon_contact<K>(v, x.poly) == Contact_state::overlap) return true;
+    }
+  }
+  for (int j : m_tiny)
+    if (polygon_contact<K>(v, m_out.particles.poly(j)) == Contact_state::overlap) return true;
+  return false;
+}
+
+// First nudge the particle away from them by 4 ulp * 2^k; if they surround it (the
+// directions cancel, as for a lattice cell closing a hole), shrink it by 4 eps * 2^k
+// instead. Both are far below any tolerance a user sees (< 1e-7 relative).
+template <class K>
+bool Front_packer<K>::repair(Candidate& cand, Vec2& c, int d, int e, int wall) {
+  const Vec2 u = away(c, d, e, wall);
+  const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius});
+  if (!(u == Vec2{0, 0}))
+    for (int k = 0; k < tol::repair_max_steps; ++k) {
+      const Vec2 c2 = c + std::ldexp(4 * DBL_EPSILON * mag, k) * u;
+      if (!still_overlaps(cand, c2, d, e, wall)) {
+        c = c2;
+        ++m_out.stats.rounding_repairs;
+        return true;
+      }
+    }
+  const double size0 = cand.size;
+  for (int k = 0; k < tol::repair_max_steps; ++k) {
+    cand.resize(size0 * (1 - std::ldexp(4 * DBL_EPSILON, k)));
+    if (!still_overlaps(cand, c, d, e, wall)) {
+      ++m_out.stats.rounding_repairs;
+      return true;
+    }
+  }
+  cand.resize(size0);
+  return false;
+}
+
+// Certifies the candidate at c: inside the domain and overlapping no particle. An
+// overlap with d or e only (or with P0's ring when P0 is d or e) comes from rounding
+// the exact touching position: it is repaired once by a nudge, then re-certified.
+// Returns false if the particle is outside; m_over lists overlapped particles.
+template <class K>
+bool Front_packer<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wall) {
+  // Fast mode cannot afford exact checks against d and e; it keeps a slop instead, a
+  // fixed nudge away from them (Box2D's linear slop in spirit), so rounding rarely
+  // leaves a placed particle inside its neighbours.
+  // Its scale is the magnitude of the numbers the placement was computed from: the
+  // particle's coordinates, and for walls (long segments) the domain's extent.
+  if (fast) {
+    const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius, (d <= -10 || e <= -10 || wall >= 0) ? m_dom_mag : 0.0});
+    c = c + tol::fast_slop * mag * away(c, d, e, wall);
+  }
+  for (int pass = 0;; ++pass) {
+    instance(cand, c, m_tmp);
+    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    bool outside = false, rounding = false;
+    near_segments(c, cand.radius, m_segs_near);
+    for (int s : m_segs_near)
+      if (crosses(v, s)) {
+        (touches_by_construction(s, d, e) || s == wall ? rounding : outside) = true;
+      }
+    if (!m_segs_near.empty() && domain_side(m_dom, c) <= 0) outside = true;
+    if (outside) return false;
+    overlapped(v, c, cand.radius, d, e, m_over);
+    // Overlaps of rounding size with particles other than d and e (a lattice neighbour
+    // touching at a corner) are repaired too: nudged away from as well.
+    m_tiny.clear();
+    bool others = false;
+    for (int j : m_over) {
+      if (j == d || j == e) continue;
+      if (!fast && penetration_depth(v, m_out.particles.poly(j)) < tol::rounding_depth * cand.radius)
+        m_tiny.push_back(j);
+      else
+        others = true;
+    }
+    rounding = rounding || (!m_over.empty() && !others);
+    if (!rounding) return true;
+    if (others) {  // a real overlap: leave the rounding one in m_over for Fig. 9
+      return true;
+    }
+    if (fast || pass > 0 || !repair(cand, c, d, e, wall)) {
+      m_over.clear();
+      return false;  // unrepairable: treat as blocked
+    }
+  }
+}
+
+}  // namespace afpack::detail

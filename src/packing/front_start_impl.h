@@ -1,0 +1,154 @@
+// The initial fronts: three touching particles at the inner centre or a seed point
+// (Fig. 7A), the ring around an interior boundary P0 (Fig. 8), and the open form's
+// loop of walls from the outer rings (Alg. 7). Member definitions of Front_packer;
+// included by advancing_front_impl.h.
+#pragma once
+
+namespace afpack::detail {
+
+template <class K>
+bool Front_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
+  instance(cand, c, m_tmp);
+  const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+  if (domain_side(m_dom, c) <= 0 || !contained(v, c, cand.radius)) return false;
+  overlapped(v, c, cand.radius, touching, -2, m_over);
+  if (!m_over.empty()) return false;
+  if (!m_ib_pieces.empty())
+    for (const Ring& r : m_ib_pieces)
+      if (polygon_contact<K>(v, Poly_view{r.data(), (int)r.size()}) == Contact_state::overlap) return false;
+  accept(cand, c, false);
+  return true;
+}
+
+template <class K>
+bool Front_packer<K>::start_front() {
+  Candidate cand;
+  const std::string& mode = m_p.initial_front;
+  const bool has_holes = [&] {
+    for (const Region& g : m_dom.regions)
+      if (!g.holes.empty()) return true;
+    return false;
+  }();
+  const bool use_ib = mode == "hole" || (mode == "auto" && has_holes);
+  if (use_ib) {  // §3.2.2: P0 -> P1 -> P2 -> P0
+    if (m_p.ib_region < 0 || m_p.ib_region >= (int)m_dom.regions.size() || m_p.ib_hole < 0 ||
+        m_p.ib_hole >= (int)m_dom.regions[m_p.ib_region].holes.size())
+      throw Input_error("initial_front: hole " + std::to_string(m_p.ib_hole) + " of polygon " +
+                        std::to_string(m_p.ib_region) + " does not exist");
+    const Ring& hole = m_dom.regions[m_p.ib_region].holes[m_p.ib_hole];
+    m_ib_pieces = convex_partition(hole);
+    Ring ccw(hole.rbegin(), hole.rend());
+    m_ib_ref = polygon_centroid({ccw.data(), (int)ccw.size()});
+    for (int attempt = 0; attempt < 64; ++attempt) {
+      m_src.next(cand);
+      // P1 on the ray from P0's centroid, downwards first, then turning by 30 degrees.
+      bool ok = false;
+      for (int k = 0; k < 12 && !ok; ++k) {
+        const double th = -detmath::pi / 2 + k * detmath::pi / 6;
+        double s, co;
+        detmath::sincos(th, s, co);
+        Vec2 lo, hi;
+        m_dom.bbox(lo, hi);
+        const double L = 2 * norm(hi - lo) + 4 * cand.radius;
+        bool got = false;
+        Vec2 best;
+        double bt = 0;
+        for (const Ring& r : m_ib_pieces) {
+          const auto pc = place_along_ray<K>(Element::polygon({r.data(), (int)r.size()}, m_ib_ref), cand.view(),
+                                             m_ib_ref, Vec2{L * co, L * s}, m_scratch);
+          if (!pc) continue;
+          const Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+          const double t = dot(q - m_ib_ref, Vec2{co, s});
+          if (!got || t > bt) { got = true; bt = t; best = q; }
+        }
+        if (got && !overlaps_compound_piece(best, cand)) {
+          instance(cand, best, m_tmp);
+          ok = place_first(cand, best);
+          if (!ok && !fast && repair(cand, best, -1, -1)) ok = place_first(cand, best);
+        }
+      }
+      if (ok) break;
+    }
+    if (m_out.particles.count() < 1) return false;
+    const int p0 = new_node(-1), p1 = new_node(0);
+    link(p0, p1);
+    link(p1, p0);
+    m_front_size = 2;
+    m_cursor = p1;  // segment P1 -> P0 places P2 (P0, P1, P2 counter-clockwise)
+    m_c0 = m_ib_ref;
+  } else {  // §3.2.1: three mutually touching particles, P1 -> P2 -> P3 -> P1
+    Vec2 c0 = mode == "seed" ? m_p.seed_point : inner_centre(m_dom);
+    if (mode == "seed" && domain_side(m_dom, c0) <= 0)
+      throw Input_error("initial_front.seed: the seed point is not inside the domain");
+    for (int attempt = 0; attempt < 64 && m_out.particles.count() == 0; ++attempt) {
+      m_src.next(cand);
+      place_first(cand, c0);
+    }
+    if (m_out.particles.count() == 0) return false;
+    for (int attempt = 0; attempt < 64 && m_out.particles.count() == 1; ++attempt) {
+      m_src.next(cand);
+      const Vec2 dir{4 * (m_out.particles.radius[0] + cand.radius), 0};
+      const auto pc = place_along_ray<K>(Element::polygon(m_out.particles.poly(0), m_out.particles.center[0]),
+                                         cand.view(), m_out.particles.center[0], dir, m_scratch);
+      if (!pc) continue;
+      Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+      if (!place_first(cand, q, 0) && !fast && repair(cand, q, 0, 0)) place_first(cand, q, 0);
+    }
+    if (m_out.particles.count() < 2) return false;
+    const int n1 = new_node(0), n2 = new_node(1);
+    link(n1, n2);
+    link(n2, n1);
+    m_front_size = 2;
+    m_cursor = n2;  // segment P2 -> P1 places P3 (P1, P2, P3 counter-clockwise)
+    m_c0 = c0;
+  }
+  // Eq. 17: inscribed radius about c0 = distance to the nearest boundary segment.
+  m_r_eb = HUGE_VAL;
+  for (const Boundary_segment& b : m_segs) {
+    const Vec2 t = b.b - b.a;
+    const double l2 = norm2(t);
+    const double u = l2 > 0 ? std::clamp(dot(m_c0 - b.a, t) / l2, 0.0, 1.0) : 0.0;
+    m_r_eb = std::min(m_r_eb, norm(m_c0 - (b.a + u * t)));
+  }
+  if (!(domain_side(m_dom, m_c0) > 0)) m_r_eb = 0;  // c0 outside (an IB centroid): no shortcut
+  return true;
+}
+
+template <class K>
+void Front_packer<K>::start_open_front() {
+  // Each outer ring, reversed, is a loop of walls with the domain on its right.
+  for (std::size_t g = 0; g < m_dom.regions.size(); ++g) {
+    std::vector<int> walls;
+    for (std::size_t s = 0; s < m_segs.size(); ++s)
+      if (m_segs[s].region == (int)g && m_segs[s].ring == 0) walls.push_back(static_cast<int>(s));
+    std::vector<int> nodes;
+    for (auto it = walls.rbegin(); it != walls.rend(); ++it) nodes.push_back(new_node(wall_elem(*it)));
+    for (std::size_t k = 0; k < nodes.size(); ++k) link(nodes[k], nodes[(k + 1) % nodes.size()]);
+    m_front_size += static_cast<int>(nodes.size());
+    if (m_p.open_order == "lowest") {
+      for (int n : nodes) schedule(n);
+      continue;
+    }
+    // Layers (Alg. 7): only the corner at the lowest vertex along gravity is open; the
+    // first layer runs along the wall leaving it (Fig. 4C, then Fig. 4B).
+    if (g != 0) {  // one region is packed in layers; others take the lowest-first order
+      for (int n : nodes) schedule(n);
+      continue;
+    }
+    int best = nodes[0];
+    double bh = HUGE_VAL, ba = HUGE_VAL;
+    const Vec2 gv = m_p.gravity, across{-gv.y, gv.x};
+    for (int n : nodes) {
+      // Segment (n, next): walls s_k -> s_{k-1} meet at the start of s_k.
+      const Vec2 v = m_seg_pts[wall_of(m_nodes[n].elem)][0];
+      const double h = -dot(v, gv), t = dot(v, across);
+      if (h < bh || (h == bh && t < ba)) { bh = h; ba = t; best = n; }
+    }
+    for (int n : nodes) m_nodes[n].dead = n != best;
+    m_cursor = best;
+    m_layer_wall = m_nodes[best].elem;
+  }
+  m_r_eb = 0;  // no Eq. 18 shortcut: the walls are the front
+}
+
+}  // namespace afpack::detail
