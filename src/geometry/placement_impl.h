@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "afpack/core/tolerances.h"
 #include "afpack/geometry/placement.h"
 #include "locus_impl.h"
 
@@ -48,13 +49,13 @@ void near_collinear_overlap(const typename K::Point_2& a0, const typename K::Poi
   const Vec2 p{CGAL::to_double(a0.x()), CGAL::to_double(a0.y())}, q{CGAL::to_double(a1.x()), CGAL::to_double(a1.y())};
   const Vec2 u{CGAL::to_double(b0.x()), CGAL::to_double(b0.y())}, v{CGAL::to_double(b1.x()), CGAL::to_double(b1.y())};
   const Vec2 t = q - p, w = v - u;
-  constexpr double rel2 = 1e-24;  // (1e-12)^2: squared tests, no square roots
+  constexpr double rel2 = tol::collinear_rel * tol::collinear_rel;  // squared tests, no roots
   const double lt2 = norm2(t), lw2 = norm2(w), cw = cross(t, w);
   if (!(lt2 > 0) || !(lw2 > 0) || cw * cw > rel2 * lt2 * lw2) return;  // not parallel
   const double m2 = std::max(lt2, lw2), c0 = cross(t, u - p), c1 = cross(t, v - p);
   if (c0 * c0 > rel2 * lt2 * m2 || c1 * c1 > rel2 * lt2 * m2) return;  // not on one line
   const double s0 = dot(u - p, t) / lt2, s1 = dot(v - p, t) / lt2;
-  constexpr double rel = 1e-12;
+  constexpr double rel = tol::collinear_rel;
   const double lo = std::max(0.0, std::min(s0, s1)), hi = std::min(1.0, std::max(s0, s1));
   if (!(hi - lo > rel)) return;  // no overlap of positive length
   const typename K::Point_2 e0(p.x + lo * t.x, p.y + lo * t.y), e1(p.x + hi * t.x, p.y + hi * t.y);
@@ -91,7 +92,8 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   for (const P& q : l1) all1 += q.bbox();
   for (const P& q : l2) all2 += q.bbox();
   auto grow = [](const CGAL::Bbox_2& b) {
-    const double g = 1e-12 * (b.xmax() - b.xmin() + b.ymax() - b.ymin() + std::fabs(b.xmin()) + std::fabs(b.ymin()));
+    const double g =
+        tol::collinear_rel * (b.xmax() - b.xmin() + b.ymax() - b.ymin() + std::fabs(b.xmin()) + std::fabs(b.ymin()));
     return CGAL::Bbox_2(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
   };
   all1 = grow(all1);
@@ -164,7 +166,7 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
     const Vec2 cd{CGAL::to_double(c.x()), CGAL::to_double(c.y())};
     const double score = side_rule ? cross(cd - rd, dir) : 0.0;
     const double near_d = norm2(cd - rd);
-    const double tie = 1e-9 * norm2(dir);
+    const double tie = tol::placement_tie * norm2(dir);
     if (side_rule && score < -tie) continue;  // left of the front: the filled side
     const bool better = score < best_score - tie;  // nearest the front line: tucked in
     const bool tied = !better && score <= best_score + tie;

@@ -160,7 +160,7 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
       return Fit::reject;
     instance(cand, c, m_tmp);
     const double gap = line_distance({m_tmp.data(), (int)m_tmp.size()}, target);
-    fitted = fitted || (gap >= 0 && gap <= 1e-9 * cand.size);
+    fitted = fitted || (gap >= 0 && gap <= tol::touch_report * cand.size);
     upper = cand.size;
   }
   return Fit::reject;  // still crossing after fit_max_lines re-fits

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "afpack/core/tolerances.h"
 #include "afpack/packing/grid.h"
 
 namespace afpack {
@@ -70,7 +71,7 @@ Boundary_gap boundary_gap(const Domain& d, const Particle_set& ps) {
         best = std::min(best, norm(v[k] - (s.a + u * t)));
       }
     }
-    if (best <= 1e-9 * ps.size[i]) ++touching;
+    if (best <= tol::touch_report * ps.size[i]) ++touching;
   }
   g.touching_fraction = fitted ? static_cast<double>(touching) / fitted : 1.0;
   return g;

@@ -33,4 +33,16 @@ constexpr int candidate_max_failures = 8;
 /// rounding of radii and centres can never discard a touching pair.
 constexpr double broad_margin = 1e-9;
 
+/// Placement (Alg. 3): loci edges parallel and collinear to within this fraction of
+/// their length count as a shared collinear piece (a rounded lattice's degenerate loci);
+/// bounding boxes are grown by the same fraction so such edges still meet the box test.
+constexpr double collinear_rel = 1e-12;
+/// Placement: candidates whose distances to the front line differ by less than this
+/// times the front length squared are ties (ranked by distance to ref(d) instead), and
+/// one this close on the left still counts as on the line.
+constexpr double placement_tie = 1e-9;
+/// A boundary-fitted particle "touches" its line when its gap is at most this times its
+/// size (reports and the Alg. 4 flag; fits themselves stop at fit_gap).
+constexpr double touch_report = 1e-9;
+
 }  // namespace afpack::tol
