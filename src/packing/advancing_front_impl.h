@@ -203,6 +203,14 @@ class Front_packer {
   // ---- initial fronts (front_start_impl.h) and the main loop (below) -------------------
   bool start_front();
   void start_open_front();
+  // Open form: a segment between two walls one of which faces against gravity (a
+  // ceiling). Such corners are not opened as starts: a layer hanging from a ceiling
+  // would wall off the space below it.
+  bool ceiling_corner(int node) const {
+    const int a = wall_of(m_nodes[node].elem), b = wall_of(m_nodes[m_nodes[node].next].elem);
+    if (a < 0 || b < 0) return false;
+    return dot(inner_normal(a), m_p.gravity) > 1e-12 || dot(inner_normal(b), m_p.gravity) > 1e-12;
+  }
   int next_segment();    // the next front segment's first node, or -1 when done
   void schedule(int node);  // (re)queue the segment (node, next) after it changed
   /// Places one of the initial particles at c; `touching` (or -2) is the particle it
@@ -233,6 +241,7 @@ class Front_packer {
   int m_front_size = 0, m_cursor = -1, m_consecutive_dead = 0;
   long m_front_stride = 16;
   bool m_open = false;
+  bool m_lowest = false;  // open form: lowest-first order (from the start, or after the layers ran dry)
   struct Heap_entry {
     double height, across;
     int node;
@@ -260,12 +269,26 @@ namespace afpack::detail {
 template <class K>
 int Front_packer<K>::next_segment() {
   if (m_front_size < 2) return -1;
-  if (!m_open || m_p.open_order != "lowest") {  // walk the loop; done after a dead lap
+  if (!m_open || !m_lowest) {  // walk the loop; done after a dead lap
+    bool done = false;
     while (m_nodes[m_cursor].dead) {
-      if (++m_consecutive_dead > m_front_size) return -1;
+      if (++m_consecutive_dead > m_front_size) {
+        done = true;
+        break;
+      }
       m_cursor = m_nodes[m_cursor].next;
     }
-    return m_cursor;
+    if (!done) return m_cursor;
+    if (!m_open) return -1;
+    // Open form: the layer walk has run dry (in a curved or non-convex domain it can,
+    // with corners not yet reached). Once, reopen every segment still on the front and
+    // continue lowest first, so that no reachable part of the domain is left empty.
+    m_lowest = true;
+    for (int k = 0; k < static_cast<int>(m_nodes.size()); ++k)
+      if (m_nodes[k].alive) {
+        m_nodes[k].dead = ceiling_corner(k);
+        schedule(k);
+      }
   }
   while (!m_heap.empty()) {  // open form: the lowest live segment
     const Heap_entry h = m_heap.top();
@@ -278,7 +301,7 @@ int Front_packer<K>::next_segment() {
 
 template <class K>
 void Front_packer<K>::schedule(int node) {
-  if (!m_open || m_p.open_order != "lowest") return;
+  if (!m_open || !m_lowest) return;
   Node& nd = m_nodes[node];
   ++nd.version;
   // Height of a segment: the lower of its two reference points along gravity; ties go
@@ -306,6 +329,7 @@ Packing Front_packer<K>::run() {
   m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
   m_out.particles.first.push_back(0);
   m_open = m_p.method == "open";
+  m_lowest = m_p.open_order == "lowest";
   {
     // Reserve for the most particles the domain can hold (smallest size, density 1):
     // untouched reserved pages cost no memory, and growth would copy everything.

@@ -125,14 +125,20 @@ void Front_packer<K>::start_open_front() {
     for (auto it = walls.rbegin(); it != walls.rend(); ++it) nodes.push_back(new_node(wall_elem(*it)));
     for (std::size_t k = 0; k < nodes.size(); ++k) link(nodes[k], nodes[(k + 1) % nodes.size()]);
     m_front_size += static_cast<int>(nodes.size());
-    if (m_p.open_order == "lowest") {
-      for (int n : nodes) schedule(n);
+    if (m_lowest) {
+      for (int n : nodes) {
+        m_nodes[n].dead = ceiling_corner(n);
+        schedule(n);
+      }
       continue;
     }
     // Layers (Alg. 7): only the corner at the lowest vertex along gravity is open; the
     // first layer runs along the wall leaving it (Fig. 4C, then Fig. 4B).
     if (g != 0) {  // one region is packed in layers; others take the lowest-first order
-      for (int n : nodes) schedule(n);
+      for (int n : nodes) {
+        m_nodes[n].dead = ceiling_corner(n);
+        schedule(n);
+      }
       continue;
     }
     int best = nodes[0];

@@ -95,3 +95,23 @@ TEST(OpenForm, GravityChoosesTheStartingCorner) {
   EXPECT_LE(line_gap(pk.particles.poly(0), {30.3, 0}, {30.3, 20}), 1e-9);
   EXPECT_TRUE(verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "m")).certified());
 }
+
+TEST(OpenForm, LayersInACurvedDomainDoNotRunDry) {
+  // A circle polygonised into short chords: the first layer's wall is one short chord,
+  // so the layer walk runs dry early; the front then continues lowest first and fills
+  // the disc. Ceiling corners (upper chords) never start a layer.
+  const Scene s = parse_scene(R"j({"domain": {"type": "circle", "radius": 10},
+    "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 1.0, "max": 1.2}},
+    "method": "open", "kernel": "filtered", "seed": 1})j", "t", "");
+  const Packing pk = pack(s.domain, s.params);
+  double area = 0;
+  for (std::size_t i = 0; i < pk.particles.count(); ++i) area += polygon_area(pk.particles.poly(i));
+  EXPECT_GT(area / s.domain.area(), 0.65);
+  EXPECT_TRUE(verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "m")).certified());
+  // No particle hangs from the top of the disc before the disc below it is full: the
+  // highest particle is placed after at least 3/4 of the particles.
+  std::size_t top = 0;
+  for (std::size_t i = 0; i < pk.particles.count(); ++i)
+    if (pk.particles.center[i].y > pk.particles.center[top].y) top = i;
+  EXPECT_GT(top, pk.particles.count() * 3 / 4);
+}
