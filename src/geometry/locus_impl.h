@@ -35,20 +35,32 @@ int lowest_vertex(const std::vector<typename K::Point_2>& p) {
 
 }  // namespace afpack::detail
 
-namespace afpack {
+namespace afpack::detail {
 
+// -B as kernel points with its lowest vertex: prepared once per particle shape and
+// shared by the two loci of a placement.
 template <class K>
-void minkowski_locus(Poly_view a, Poly_view b, std::vector<typename K::Point_2>& out) {
+struct Negated_shape {
+  std::vector<typename K::Point_2> p;
+  int lowest = 0;
+  void prepare(Poly_view b) {
+    p.clear();
+    for (int j = 0; j < b.n; ++j) p.emplace_back(-b[j].x, -b[j].y);  // -B: still CCW (rotation by pi)
+    lowest = lowest_vertex<K>(p);
+  }
+};
+
+// The edge merge of Alg. 1 (A a polygon) and Alg. 2 (A a segment, a 2-gon).
+template <class K>
+void merge_locus(Poly_view a, const Negated_shape<K>& nb, std::vector<typename K::Point_2>& out) {
   using P = typename K::Point_2;
   using V = typename K::Vector_2;
-  // Thread-local scratch: the hot path reuses capacity instead of allocating.
-  thread_local std::vector<P> pa, pb;
+  thread_local std::vector<P> pa;  // reused capacity: no allocation in the hot path
   pa.clear();
-  pb.clear();
   for (int i = 0; i < a.n; ++i) pa.emplace_back(a[i].x, a[i].y);
-  for (int j = 0; j < b.n; ++j) pb.emplace_back(-b[j].x, -b[j].y);  // -B: still CCW (rotation by pi)
-  const int n = a.n, m = b.n;
-  const int ia = detail::lowest_vertex<K>(pa), ib = detail::lowest_vertex<K>(pb);
+  const std::vector<P>& pb = nb.p;
+  const int n = a.n, m = static_cast<int>(pb.size());
+  const int ia = lowest_vertex<K>(pa), ib = nb.lowest;
   auto vec = K().construct_vector_2_object();
   auto add = K().construct_translated_point_2_object();
   const P origin = CGAL::ORIGIN;
@@ -64,11 +76,22 @@ void minkowski_locus(Poly_view a, Poly_view b, std::vector<typename K::Point_2>&
     else {
       const V ea = vec(pi, pa[(ia + i + 1) % n]);
       const V eb = vec(pj, pb[(ib + j + 1) % m]);
-      take = detail::compare_angle<K>(ea, eb);
+      take = compare_angle<K>(ea, eb);
     }
     if (take <= 0) ++i;
     if (take >= 0) ++j;
   }
+}
+
+}  // namespace afpack::detail
+
+namespace afpack {
+
+template <class K>
+void minkowski_locus(Poly_view a, Poly_view b, std::vector<typename K::Point_2>& out) {
+  thread_local detail::Negated_shape<K> nb;
+  nb.prepare(b);
+  detail::merge_locus<K>(a, nb, out);
 }
 
 }  // namespace afpack

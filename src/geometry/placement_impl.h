@@ -145,8 +145,10 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
   if (eseg && !dseg) re = detail::nearest_on_segment(e.poly[0], e.poly[1], rd);
   const bool side_rule = !(dseg && eseg) && !(rd == re);
   const P prd(rd.x, rd.y), pre(re.x, re.y);
-  minkowski_locus<K>(d.poly, shape, scratch.locus_d);
-  minkowski_locus<K>(e.poly, shape, scratch.locus_e);
+  thread_local detail::Negated_shape<K> nb;  // -B once for both loci
+  nb.prepare(shape);
+  detail::merge_locus<K>(d.poly, nb, scratch.locus_d);
+  detail::merge_locus<K>(e.poly, nb, scratch.locus_e);
   detail::boundary_intersections<K>(scratch.locus_d, scratch.locus_e, scratch.candidates, side_rule ? &prd : nullptr,
                                     side_rule ? &pre : nullptr);
   auto orient = K().orientation_2_object();
