@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include "afpack/io/wkt.h"
+#include "afpack/packing/packing.h"
+
+#include <cmath>
 #include "afpack/verify/verify.h"
 
 using namespace afpack;
@@ -31,4 +34,15 @@ TEST(Verify, OverlapOutsideAndNonConvexAreCounted) {
   EXPECT_EQ(r.outside, 4);            // crosses the wall, inside the hole, crosses the hole, far away
   EXPECT_EQ(r.nonconvex, 1);
   EXPECT_FALSE(r.certified());
+}
+
+TEST(ParticleSet, StoredRadiusNeverBelowTheTrueOne) {  // regression: float rounding
+  Particle_set ps;
+  const Vec2 tri[3] = {{0, 0}, {1, 0}, {0, 1}};
+  double r = 0.5;
+  for (int i = 0; i < 10000; ++i) {
+    r = std::nextafter(r * 1.000123456789, 10.0);
+    ps.add({tri, 3}, {0, 0}, 1, 0, 0, false, r);
+    ASSERT_GE(static_cast<double>(ps.radius.back()), r) << i;
+  }
 }

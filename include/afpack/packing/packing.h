@@ -49,7 +49,7 @@ struct Particle_set {
   std::vector<double> size, angle_deg;
   std::vector<std::uint16_t> shape;
   std::vector<std::uint8_t> fitted;  ///< 1 if fitted (Alg. 4) or placed (Fig. 4B) against a boundary line
-  std::vector<float> radius;      ///< circumscribed radius (broad phase, Fig. 13)
+  std::vector<float> radius;      ///< circumscribed radius, rounded up (broad phase, Fig. 13)
 
   std::size_t count() const { return center.size(); }
   Poly_view poly(std::size_t i) const {
