@@ -203,13 +203,20 @@ class Front_packer {
   // ---- initial fronts (front_start_impl.h) and the main loop (below) -------------------
   bool start_front();
   void start_open_front();
-  // Open form: a segment between two walls one of which faces against gravity (a
-  // ceiling). Such corners are not opened as starts: a layer hanging from a ceiling
-  // would wall off the space below it.
+  // Open form: corners that may start a layer are those between two walls facing up or
+  // sideways (floors), or at a vertex that is a local minimum along gravity (the base
+  // corners of a triangle). The others (an apex, a corner under an overhang) are not
+  // opened: a layer hanging there would wall off the space below it.
   bool ceiling_corner(int node) const {
     const int a = wall_of(m_nodes[node].elem), b = wall_of(m_nodes[m_nodes[node].next].elem);
     if (a < 0 || b < 0) return false;
-    return dot(inner_normal(a), m_p.gravity) > 1e-12 || dot(inner_normal(b), m_p.gravity) > 1e-12;
+    const Vec2 g = m_p.gravity;
+    if (dot(inner_normal(a), g) <= 1e-12 && dot(inner_normal(b), g) <= 1e-12) return false;  // floors
+    // The walls meet at the start of a (= the end of b): the front runs against the ring.
+    auto h = [&](Vec2 p) { return -dot(p, g); };
+    const Vec2 v = m_segs[a].a;
+    const double eps = 1e-12 * (m_dom_mag + 1);
+    return h(m_segs[a].b) < h(v) - eps || h(m_segs[b].a) < h(v) - eps;
   }
   int next_segment();    // the next front segment's first node, or -1 when done
   void schedule(int node);  // (re)queue the segment (node, next) after it changed

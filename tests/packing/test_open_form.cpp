@@ -115,3 +115,20 @@ TEST(OpenForm, LayersInACurvedDomainDoNotRunDry) {
     if (pk.particles.center[i].y > pk.particles.center[top].y) top = i;
   EXPECT_GT(top, pk.particles.count() * 3 / 4);
 }
+
+TEST(OpenForm, TriangleDomainStartsAtItsBaseCorners) {
+  // The base corners of a triangle are formed by the floor and a wall that overhangs
+  // (faces down): they still start layers, being local minima along gravity; the apex
+  // does not. Both orders must fill the triangle.
+  for (const char* order : {"lowest", "layers"}) {
+    const Scene s = parse_scene(std::string(R"j({"domain": {"type": "regular", "vertices": 3, "radius": 10},
+      "particles": {"shapes": [{"type": "regular", "vertices": 5}], "size": {"distribution": "uniform", "min": 0.5, "max": 0.6}},
+      "method": "open", "kernel": "filtered", "seed": 2, "open_order": ")j") + order + "\"}",
+                                "t", "");
+    const Packing pk = pack(s.domain, s.params);
+    double area = 0;
+    for (std::size_t i = 0; i < pk.particles.count(); ++i) area += polygon_area(pk.particles.poly(i));
+    EXPECT_GT(area / s.domain.area(), 0.6) << order;
+    EXPECT_TRUE(verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "m")).certified()) << order;
+  }
+}
