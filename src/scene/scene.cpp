@@ -134,10 +134,15 @@ Distribution parse_distribution(const Obj& parent, const std::string& key, bool 
 }
 
 // ---- shapes -------------------------------------------------------------------------
-Shape_spec parse_shape(const json& j, const std::string& path, const std::string& src) {
+// The "type" string of a shape or primitive object; `kinds` lists the accepted ones.
+std::string type_of(const json& j, const std::string& path, const std::string& src, const char* kinds) {
   if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    throw Input_error(src + ": " + path + ": a shape needs a \"type\" string");
-  const std::string type = j["type"].get<std::string>();
+    throw Input_error(src + ": " + path + ": needs a \"type\" string (" + kinds + ")");
+  return j["type"].get<std::string>();
+}
+
+Shape_spec parse_shape(const json& j, const std::string& path, const std::string& src) {
+  const std::string type = type_of(j, path, src, "regular, rectangle, polygon, random_convex, ellipse, superellipse");
   Shape_spec s;
   auto fraction = [&](const Obj& o) {
     s.fraction = o.positive("fraction", 1.0);
@@ -201,9 +206,7 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
 
 // ---- domain -------------------------------------------------------------------------
 Ring parse_primitive(const json& j, const std::string& path, const std::string& src) {
-  if (!j.is_object() || !j.contains("type") || !j["type"].is_string())
-    throw Input_error(src + ": " + path + ": needs a \"type\" (rectangle, regular, circle, ellipse, superellipse)");
-  const std::string type = j["type"].get<std::string>();
+  const std::string type = type_of(j, path, src, "rectangle, regular, circle, ellipse, superellipse");
   Ring r;
   in_context(src, path, [&] {
     if (type == "rectangle") {
