@@ -25,7 +25,7 @@ set(AFPACK_CGAL_HEAVY -Wno-array-bounds -Wno-maybe-uninitialized)
 
 # Geometry core: one translation unit per kernel instantiates all templated code.
 add_library(afpack_core STATIC
-  src/core/detmath.cpp src/core/rng.cpp src/core/distribution.cpp src/core/shape.cpp
+  src/core/detmath.cpp src/core/memory.cpp src/core/rng.cpp src/core/distribution.cpp src/core/shape.cpp
   src/geometry/hull.cpp src/geometry/gjk.cpp src/geometry/penetration.cpp src/geometry/kernel_mode.cpp
   src/geometry/instantiate_fast.cpp src/geometry/instantiate_filtered.cpp
   src/geometry/instantiate_exact.cpp

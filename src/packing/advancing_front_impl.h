@@ -20,6 +20,7 @@
 
 #include "afpack/core/detmath.h"
 #include "afpack/core/error.h"
+#include "afpack/core/memory.h"
 #include "afpack/core/tolerances.h"
 #include "afpack/domain/partition.h"
 #include "afpack/geometry/contact.h"
@@ -351,6 +352,7 @@ Packing Front_packer<K>::run() {
     for (const auto& sh : m_p.particles.shapes) nv = std::max<std::size_t>(nv, sh.random_min > 0 ? sh.random_max : sh.ref.v.size());
     m_out.particles.reserve(np, np * nv);
     m_nodes.reserve(np + 64);
+    advise_huge_pages(m_nodes.data(), m_nodes.capacity() * sizeof(Node));
   }
 
   bool started = false;

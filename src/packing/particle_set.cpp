@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "afpack/core/memory.h"
+
 namespace afpack {
 
 void Particle_set::add(Poly_view p, Vec2 c, double s, double angle, int shp, bool fit, double r) {
@@ -20,6 +22,13 @@ void Particle_set::add(Poly_view p, Vec2 c, double s, double angle, int shp, boo
   radius.push_back(rf);
 }
 
+namespace {
+template <class T>
+void advise_huge(const std::vector<T>& v) {
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+}  // namespace
+
 void Particle_set::reserve(std::size_t n, std::size_t nv) {
   verts.reserve(nv);
   first.reserve(n + 1);
@@ -29,6 +38,11 @@ void Particle_set::reserve(std::size_t n, std::size_t nv) {
   shape.reserve(n);
   fitted.reserve(n);
   radius.reserve(n);
+  advise_huge(verts);
+  advise_huge(first);
+  advise_huge(center);
+  advise_huge(size);
+  advise_huge(angle_deg);
 }
 
 }  // namespace afpack

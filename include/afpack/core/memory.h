@@ -1,0 +1,11 @@
+// Memory advice for the large arrays a packing fills front to back.
+#pragma once
+#include <cstddef>
+
+namespace afpack {
+
+/// Asks the kernel for transparent huge pages on [p, p + bytes) when it is at least
+/// 8 MB: ~500 page faults per MB become ~1. Advice only; a no-op where unsupported.
+void advise_huge_pages(const void* p, std::size_t bytes);
+
+}  // namespace afpack
