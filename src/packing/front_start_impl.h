@@ -10,12 +10,12 @@ template <class K>
 bool Front_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
   instance(cand, c, m_tmp);
   const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
-  if (domain_side(m_dom, c) <= 0 || !contained(v, c, cand.radius)) return false;
+  // contained() checks every boundary segment near the particle (P0's ring included) and,
+  // if there is one, the centre; with none near, the first particles have no neighbour
+  // inside to vouch for them, so the centre is checked here.
+  if (!contained(v, c, cand.radius) || (m_segs_near.empty() && domain_side(m_dom, c) <= 0)) return false;
   overlapped(v, c, cand.radius, touching, -2, m_over);
   if (!m_over.empty()) return false;
-  if (!m_ib_pieces.empty())
-    for (const Ring& r : m_ib_pieces)
-      if (polygon_contact<K>(v, Poly_view{r.data(), (int)r.size()}) == Contact_state::overlap) return false;
   accept(cand, c, false);
   return true;
 }

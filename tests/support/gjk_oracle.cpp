@@ -12,6 +12,7 @@
 #include "afpack/geometry/gjk.h"
 #include "afpack/geometry/hull.h"
 #include "afpack/geometry/kernels.h"
+#include "afpack/geometry/penetration.h"
 
 namespace afpack::oracle {
 
@@ -120,22 +121,8 @@ Exact_truth exact_truth(const Pair& p) {
   if (t.closed_intersect) {
     const Contact_state st = polygon_contact<EK>(Poly_view{p.a.data(), (int)p.a.size()}, Poly_view{p.b.data(), (int)p.b.size()});
     if (st == Contact_state::touch) { t.signed_gap = 0; return t; }
-    // Penetration depth = min over edge normals of the projection overlap (for convex
-    // polygons the minimum translation is along an edge normal of A (-) B). Only its
-    // magnitude is needed (to place the pair inside or outside the band); the sign is exact.
-    double depth = HUGE_VAL;
-    auto axes = [&](const std::vector<Vec2>& x, const std::vector<Vec2>& y) {
-      for (std::size_t i = 0; i < x.size(); ++i) {
-        const Vec2 e = x[(i + 1) % x.size()] - x[i];
-        const Vec2 n = (1.0 / norm(e)) * Vec2{e.y, -e.x};
-        long double hx = -HUGE_VALL, ly = HUGE_VALL;
-        for (const Vec2& q : x) hx = std::max<long double>(hx, (long double)q.x * n.x + (long double)q.y * n.y);
-        for (const Vec2& q : y) ly = std::min<long double>(ly, (long double)q.x * n.x + (long double)q.y * n.y);
-        depth = std::min(depth, static_cast<double>(hx - ly));
-      }
-    };
-    axes(p.a, p.b);
-    axes(p.b, p.a);
+    // Only its magnitude is needed (inside or outside the band); the sign is exact.
+    const double depth = penetration_depth({p.a.data(), (int)p.a.size()}, {p.b.data(), (int)p.b.size()});
     t.signed_gap = -std::max(depth, 0.0);
     return t;
   }
