@@ -29,14 +29,16 @@ add_library(afpack_core STATIC
   src/geometry/hull.cpp src/geometry/gjk.cpp src/geometry/penetration.cpp src/geometry/kernel_mode.cpp
   src/geometry/instantiate_fast.cpp src/geometry/instantiate_filtered.cpp
   src/geometry/instantiate_exact.cpp
-  src/domain/domain.cpp src/domain/partition.cpp src/io/wkt.cpp
+  src/domain/domain.cpp src/domain/partition.cpp src/domain/locator.cpp src/io/wkt.cpp
   src/packing/particle_source.cpp src/packing/grid.cpp src/packing/inner_centre.cpp
   src/packing/particle_set.cpp src/packing/pack.cpp
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp
-  src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/io/outputs.cpp)
+  src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/stats/empty_disc.cpp src/io/outputs.cpp)
 target_include_directories(afpack_core PUBLIC include PRIVATE src)
 target_link_libraries(afpack_core PUBLIC CGAL::CGAL PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
+# The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
+set_source_files_properties(src/domain/domain.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")
 
 add_executable(afpack src/cli/main.cpp)
 target_link_libraries(afpack PRIVATE afpack_core nlohmann_json::nlohmann_json)

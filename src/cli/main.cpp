@@ -14,6 +14,7 @@
 #include "afpack/scene/scene.h"
 #include "afpack/stats/boundary_gap.h"
 #include "afpack/verify/verify.h"
+#include "afpack/stats/empty_disc.h"
 
 using namespace afpack;
 
@@ -142,6 +143,16 @@ int cmd_pack(int argc, char** argv) {
   const Run run = pack_and_certify(sc);
   const Packing& pk = run.packing;
   const Verify_report& vr = run.verify;
+  if (pk.particles.count() == 0) {
+    // With no particles the largest empty disc is the domain's inradius.
+    char msg[512];
+    std::snprintf(msg, sizeof msg,
+                  "%s: no particle fits in the domain: its inradius is %.6g, the smallest particle's inradius is "
+                  "%.6g and its circumradius %.6g (particles.size or the domain must change)",
+                  sc.path.c_str(), vr.led_radius, smallest_inradius(sc.params.particles),
+                  smallest_circumradius(sc.params.particles));
+    throw Input_error(msg);
+  }
   const std::string& wkt = run.wkt;
   const std::string& dom_wkt = run.domain_wkt;
   const Boundary_gap bg = boundary_gap(sc.domain, pk.particles);
@@ -175,7 +186,21 @@ int cmd_pack(int argc, char** argv) {
                 {"wall_placements", st.wall_placements},
                 {"front_updates", st.front_updates}, {"dead_segments", st.dead_segments},
                 {"rounding_repairs", st.rounding_repairs}, {"exact_handoffs", st.exact_handoffs},
-                {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap}};
+                {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap},
+                {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
+                {"room_evaluations", st.room_evaluations}};
+  r["largest_empty_disc"] = nlohmann::ordered_json::parse(vr.led_json());
+  // Room left: an empty disc at least the smallest circumradius (a particle of the
+  // smallest size fits there in any orientation), to find_room's resolution.
+  const double rmin = smallest_circumradius(sc.params.particles);
+  const bool limit = static_cast<long>(pk.particles.count()) >= sc.params.max_particles;
+  const bool room_left = vr.led_radius >= rmin * (1 + room_resolution);
+  r["room_left"] = room_left;
+  r["smallest_circumradius"] = rmin;
+  if (room_left)
+    std::cerr << "afpack: warning: room is left: an empty disc of radius " << vr.led_radius << " at ("
+              << vr.led_centre.x << ", " << vr.led_centre.y << ") holds a particle of the smallest size ("
+              << rmin << ")" << (limit ? "; the packing stopped at max_particles" : "") << "\n";
   r["front_length"] = pk.front_length;  // [particles placed, front nodes] samples
   r["time_s"] = st.time_s;
   r["verify_time_s"] = vr.time_s;

@@ -1,7 +1,10 @@
 #include "afpack/domain/domain.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/Surface_sweep_2_algorithms.h>
 
 #include <algorithm>
 #include <cmath>
@@ -61,8 +64,8 @@ CGAL::Bounded_side side_of(const Ring& r, Vec2 p) {
 
 // Rings a and b must not cross; b's vertices off a's boundary must be on the given side.
 void check_pair(const Ring& a, const Ring& b, const std::string& an, const std::string& bn, const std::string& src,
-                CGAL::Bounded_side want_b_in_a, const char* rel) {
-  for (std::size_t i = 0; i < a.size(); ++i)
+                CGAL::Bounded_side want_b_in_a, const char* rel, bool may_meet) {
+  for (std::size_t i = 0; may_meet && i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j)
       if (proper_cross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()]))
         throw Input_error(src + ": " + bn + " crosses " + an + " (edge from vertex " + std::to_string(j + 1) +
@@ -106,17 +109,41 @@ void Domain::validate(const std::string& src) {
       const auto o = CGAL::orientation_2(pts.begin(), pts.end(), K());
       if ((k == 0) != (o == CGAL::COUNTERCLOCKWISE)) std::reverse(r.begin(), r.end());
     }
+  }
+  // Rings against rings: CGAL's surface sweep over all segments (O(E log E), exact
+  // kernel: it constructs intersection points) tells whether any two segments meet
+  // other than at shared end points. Only if some do (a vertex of one ring on another's
+  // edge, or a crossing) are ring pairs compared segment by segment, to accept the
+  // touch or name the crossing; otherwise one vertex per ring pair decides nesting.
+  bool may_meet = false;
+  {
+    using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+    using Traits = CGAL::Arr_segment_traits_2<EK>;
+    std::vector<Traits::Curve_2> all;
+    for (const Region& reg : regions)
+      for (std::size_t k = 0; k <= reg.holes.size(); ++k) {
+        const Ring& r = k == 0 ? reg.outer : reg.holes[k - 1];
+        for (std::size_t i = 0; i < r.size(); ++i) {
+          const Vec2 a = r[i], b = r[(i + 1) % r.size()];
+          all.emplace_back(EK::Point_2(a.x, a.y), EK::Point_2(b.x, b.y));
+        }
+      }
+    may_meet = CGAL::do_curves_intersect(all.begin(), all.end());
+  }
+  for (std::size_t g = 0; g < regions.size(); ++g) {
+    const Region& reg = regions[g];
     for (std::size_t k = 0; k < reg.holes.size(); ++k) {
-      check_pair(reg.outer, reg.holes[k], ring_name(g, 0), ring_name(g, k + 1), src, CGAL::ON_BOUNDED_SIDE, "outside");
+      check_pair(reg.outer, reg.holes[k], ring_name(g, 0), ring_name(g, k + 1), src, CGAL::ON_BOUNDED_SIDE, "outside",
+                 may_meet);
       for (std::size_t l = 0; l < k; ++l)
         check_pair(reg.holes[l], reg.holes[k], ring_name(g, l + 1), ring_name(g, k + 1), src, CGAL::ON_UNBOUNDED_SIDE,
-                   "inside");
+                   "inside", may_meet);
     }
   }
   for (std::size_t g = 0; g < regions.size(); ++g)
     for (std::size_t h = 0; h < g; ++h)
       check_pair(regions[h].outer, regions[g].outer, ring_name(h, 0), ring_name(g, 0), src, CGAL::ON_UNBOUNDED_SIDE,
-                 "inside");
+                 "inside", may_meet);
   if (!(area() > 0)) throw Input_error(src + ": domain has zero area");
 }
 

@@ -11,5 +11,6 @@
   template Contact_state polygon_contact<K>(Poly_view, Poly_view);                                         \
   template Wall_state wall_contact<K>(const K::Point_2*, int, Vec2, Vec2);                                 \
   template Wall_state wall_contact<K>(Poly_view, Vec2, Vec2);                                              \
-  template std::optional<K::Point_2> place<K>(const Element&, const Element&, Poly_view, Placement_scratch<K>&); \
+  template std::optional<K::Point_2> place<K>(const Element&, const Element&, Poly_view, Placement_scratch<K>&, \
+                                                    const std::function<bool(Vec2)>&); \
   template std::optional<K::Point_2> place_along_ray<K>(const Element&, Poly_view, Vec2, Vec2, Placement_scratch<K>&);

@@ -137,7 +137,7 @@ namespace afpack {
 
 template <class K>
 std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
-                                         Placement_scratch<K>& scratch) {
+                                         Placement_scratch<K>& scratch, const std::function<bool(Vec2)>& admit) {
   using P = typename K::Point_2;
   const bool dseg = d.kind == Element::Kind::segment, eseg = e.kind == Element::Kind::segment;
   Vec2 rd = d.ref, re = e.ref;
@@ -157,30 +157,42 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
     return orient(P(el.poly[0].x, el.poly[0].y), P(el.poly[1].x, el.poly[1].y), c) == CGAL::LEFT_TURN;
   };
 
-  std::optional<P> best;
-  double best_score = 0, best_near_d = 0;
   const Vec2 dir = re - rd;
-  for (const P& c : scratch.candidates) {
-    if (!inner(d, c) || !inner(e, c)) continue;
-    // Side and ranking (every admissible point is a valid placement; certification
-    // follows): the distance right of the front line, in double. Within 1e-9 of the front
-    // length squared counts as on the line, so rounded lattices choose as exact ones do.
-    const Vec2 cd{CGAL::to_double(c.x()), CGAL::to_double(c.y())};
-    const double score = side_rule ? cross(cd - rd, dir) : 0.0;
-    const double near_d = norm2(cd - rd);
-    const double tie = tol::placement_tie * norm2(dir);
-    if (side_rule && score < -tie) continue;  // left of the front: the filled side
-    const bool better = score < best_score - tie;  // nearest the front line: tucked in
-    const bool tied = !better && score <= best_score + tie;
-    if (!best || better ||
-        (tied && (near_d < best_near_d - tie ||
-                  (near_d <= best_near_d + tie && K().compare_xy_2_object()(c, *best) == CGAL::SMALLER)))) {
-      best = c;
-      best_score = score;
-      best_near_d = near_d;
+  const double tie = tol::placement_tie * norm2(dir);
+  // Picks the best admissible candidate not yet vetoed (rejected[i]); with `admit` the
+  // selection repeats until a candidate is admitted (at most a few candidates).
+  thread_local std::vector<char> rejected;
+  rejected.assign(scratch.candidates.size(), 0);
+  for (;;) {
+    std::optional<P> best;
+    std::size_t best_i = 0;
+    double best_score = 0, best_near_d = 0;
+    Vec2 best_cd;
+    for (std::size_t i = 0; i < scratch.candidates.size(); ++i) {
+      const P& c = scratch.candidates[i];
+      if (rejected[i] || !inner(d, c) || !inner(e, c)) continue;
+      // Side and ranking (every admissible point is a valid placement; certification
+      // follows): the distance right of the front line, in double. Within 1e-9 of the front
+      // length squared counts as on the line, so rounded lattices choose as exact ones do.
+      const Vec2 cd{CGAL::to_double(c.x()), CGAL::to_double(c.y())};
+      const double score = side_rule ? cross(cd - rd, dir) : 0.0;
+      const double near_d = norm2(cd - rd);
+      if (side_rule && score < -tie) continue;  // left of the front: the filled side
+      const bool better = score < best_score - tie;  // nearest the front line: tucked in
+      const bool tied = !better && score <= best_score + tie;
+      if (!best || better ||
+          (tied && (near_d < best_near_d - tie ||
+                    (near_d <= best_near_d + tie && K().compare_xy_2_object()(c, *best) == CGAL::SMALLER)))) {
+        best = c;
+        best_i = i;
+        best_score = score;
+        best_near_d = near_d;
+        best_cd = cd;
+      }
     }
+    if (!best || !admit || admit(best_cd)) return best;
+    rejected[best_i] = 1;
   }
-  return best;
 }
 
 template <class K>

@@ -11,6 +11,8 @@
 #pragma once
 #include <algorithm>
 #include <array>
+#include <functional>
+#include <memory>
 #include <queue>
 #include <cstdio>
 #include <cstdlib>
@@ -22,6 +24,7 @@
 #include "afpack/core/error.h"
 #include "afpack/core/memory.h"
 #include "afpack/core/tolerances.h"
+#include "afpack/domain/locator.h"
 #include "afpack/domain/partition.h"
 #include "afpack/geometry/contact.h"
 #include "afpack/geometry/gjk.h"
@@ -29,6 +32,7 @@
 #include "afpack/geometry/placement.h"
 #include "afpack/packing/grid.h"
 #include "afpack/packing/packing.h"
+#include "afpack/stats/empty_disc.h"
 #include "certify.h"
 #include "inner_centre.h"
 
@@ -84,12 +88,16 @@ class Front_packer {
     bool found = false;
     double best = 0;
     const Vec2 rd = ref(d, e), dir = ref(e, d) - rd;
+    // A point of one piece pair that lies inside another piece's locus does not touch
+    // the compound; the pair's next-best point may (a curved, non-convex P0).
+    const bool compound = m_pd.size() > 1 || m_pe.size() > 1;
+    std::function<bool(Vec2)> admit;
+    if (compound) admit = [&](Vec2 q) { return !overlaps_compound_piece(q, cand); };
     for (const Element& a : m_pd)
       for (const Element& b : m_pe) {
-        const auto pc = place<K>(a, b, cand.view(), m_scratch);
+        const auto pc = place<K>(a, b, cand.view(), m_scratch, admit);
         if (!pc) continue;
         const Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
-        if ((m_pd.size() > 1 || m_pe.size() > 1) && overlaps_compound_piece(q, cand)) continue;
         const double score = cross(q - rd, dir);
         if (!found || score > best) {
           found = true;
@@ -100,13 +108,19 @@ class Front_packer {
     if (!found) ++m_out.stats.no_placement;
     return found;
   }
-  // A point touching one convex piece of P0 may lie inside another piece's locus.
+  // A point touching one convex piece of P0 may lie inside another piece's locus. An
+  // overlap of rounding depth (the point touches two pieces at their shared vertex or
+  // diagonal, and was rounded to double) is a touch: certification repairs it, as for d
+  // and e.
   bool overlaps_compound_piece(Vec2 c, const Candidate& cand) {
     instance(cand, c, m_tmp);
-    for (const Ring& r : m_ib_pieces)
-      if (polygon_contact<K>(Poly_view{m_tmp.data(), (int)m_tmp.size()}, Poly_view{r.data(), (int)r.size()}) ==
-          Contact_state::overlap)
+    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    for (const Ring& r : m_ib_pieces) {
+      const Poly_view w{r.data(), (int)r.size()};
+      if (polygon_contact<K>(v, w) == Contact_state::overlap &&
+          (fast || penetration_depth(v, w) >= tol::rounding_depth * cand.radius))
         return true;
+    }
     return false;
   }
 
@@ -224,6 +238,12 @@ class Front_packer {
   /// Places one of the initial particles at c; `touching` (or -2) is the particle it
   /// touches by construction.
   bool place_first(Candidate& cand, Vec2 c, int touching = -2);
+  /// §3.2.1 from a given point: P1 at c, P2 touching it; the two-node front. False if
+  /// not even P1 fits.
+  bool seed_front(Candidate& cand, Vec2 c0, double room = HUGE_VAL);
+  /// Completeness pass: a new front at the first point with room left (an empty disc of
+  /// at least the smallest circumradius); false when there is none.
+  bool reseed(Candidate& cand);
 
   const Domain& m_dom;
   const Pack_params& m_p;
@@ -237,7 +257,10 @@ class Front_packer {
   unsigned m_stamp = 0;
   std::vector<Boundary_segment> m_segs;
   std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
-  Segment_grid m_seg_grid;
+  std::unique_ptr<Domain_locator> m_loc;  // boundary segments binned, local exact point location
+  std::unique_ptr<Clearance_field> m_field;  // completeness pass: clearance over the particles
+  std::vector<Room> m_room;                  // room points of the last sweep
+  std::size_t m_room_next = 0;               // the next one to try
   Particle_grid m_grid;
   double m_rmax = 0;
   double m_dom_mag = 0;  // largest coordinate magnitude of the domain
@@ -247,6 +270,9 @@ class Front_packer {
   double m_r_eb = 0;  // Eq. 17 inscribed radius about m_c0
   std::vector<Node> m_nodes;
   int m_front_size = 0, m_cursor = -1, m_consecutive_dead = 0;
+  std::vector<int> m_killed;  // segments closed by the current candidate
+  int m_revivals = 0;         // small-front reopenings so far (bounded)
+  bool m_particle_front = false;  // the front grows from particles (closed form, reseeds), not from walls
   long m_front_stride = 16;
   bool m_open = false;
   bool m_lowest = false;  // open form: lowest-first order (from the start, or after the layers ran dry)
@@ -325,18 +351,17 @@ void Front_packer<K>::schedule(int node) {
 template <class K>
 Packing Front_packer<K>::run() {
   const auto t0 = std::chrono::steady_clock::now();
-  m_segs = m_dom.segments();
-  for (const auto& b : m_segs) m_seg_pts.push_back({b.a, b.b});
   Vec2 lo, hi;
   m_dom.bbox(lo, hi);
   const double rmax = m_src.max_radius();
-  std::vector<std::pair<Vec2, Vec2>> sp;
-  for (const auto& b : m_segs) sp.push_back({b.a, b.b});
-  m_seg_grid.init(lo, hi, 2 * rmax, sp);
+  m_loc = std::make_unique<Domain_locator>(m_dom, 2 * rmax);
+  m_segs = m_loc->segments();
+  for (const auto& b : m_segs) m_seg_pts.push_back({b.a, b.b});
   m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
   m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
   m_out.particles.first.push_back(0);
   m_open = m_p.method == "open";
+  m_particle_front = !m_open;
   m_lowest = m_p.open_order == "lowest";
   {
     // Reserve for the most particles the domain can hold (smallest size, density 1):
@@ -364,12 +389,16 @@ Packing Front_packer<K>::run() {
       started = start_front();
     }
   }
-  if (started) {
-    Candidate cand;
-    m_src.next(cand);
+  Candidate cand;
+  m_src.next(cand);
+  const long cap = 64 * m_p.max_particles + 100000;
+  long it = 0;
+  // The front runs until it dies; then the completeness pass (reseed) starts a new front
+  // where room is left, until there is none or the particle limit is reached.
+  for (;;) {
+    if (started) {
     int failures = 0;
-    const long cap = 64 * m_p.max_particles + 100000;
-    for (long it = 0; (long)m_out.particles.count() < m_p.max_particles; ++it) {
+    for (; (long)m_out.particles.count() < m_p.max_particles; ++it) {
       if (it > cap) { m_out.stats.iteration_cap = true; break; }
       const int dn = next_segment();
       if (dn < 0) break;
@@ -380,10 +409,26 @@ Packing Front_packer<K>::run() {
         ++m_out.stats.dead_segments;
         m_cursor = e_node;
         ++m_consecutive_dead;
-        if (++failures >= tol::candidate_max_failures) {
+        m_killed.push_back(dn);
+        // A candidate that fails on every segment of a small front would kill it (one
+        // large elongated particle among small ones at the start): it is redrawn before
+        // that, and the segments it closed are reopened for the next one, a bounded
+        // number of times per front.
+        const bool small = m_particle_front && m_front_size <= 2 * tol::candidate_max_failures;
+        if (++failures >= (small ? std::max(1, m_front_size - 1) : tol::candidate_max_failures)) {
           m_src.next(cand);
           ++m_out.stats.resampled;
           failures = 0;
+          if (small && m_revivals < tol::small_front_revivals) {
+            ++m_revivals;
+            for (int k : m_killed)
+              if (m_nodes[k].alive && m_nodes[k].dead) {
+                m_nodes[k].dead = false;
+                schedule(k);
+              }
+            m_consecutive_dead = 0;
+          }
+          m_killed.clear();
         }
       };
       const double size0 = cand.size;
@@ -447,6 +492,7 @@ Packing Front_packer<K>::run() {
         }
         m_consecutive_dead = 0;
         failures = 0;
+        m_killed.clear();
         record_front();
         m_src.next(cand);
         continue;
@@ -486,6 +532,10 @@ Packing Front_packer<K>::run() {
       schedule(from);
       m_cursor = from;
     }
+    }
+    if ((long)m_out.particles.count() >= m_p.max_particles || m_out.stats.iteration_cap) break;
+    if (!reseed(cand)) break;
+    started = true;
   }
   m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return std::move(m_out);

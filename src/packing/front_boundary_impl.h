@@ -10,7 +10,7 @@ namespace afpack::detail {
 template <class K>
 void Front_packer<K>::near_segments(Vec2 c, double r, std::vector<int>& out) {
   out.clear();
-  m_seg_grid.query(c, r, [&](int s) { out.push_back(s); });
+  m_loc->grid().query(c, r, [&](int s) { out.push_back(s); });
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
 }
@@ -38,7 +38,7 @@ bool Front_packer<K>::contained(Poly_view v, Vec2 c, double r) {
   if (m_segs_near.empty()) return true;
   for (int s : m_segs_near)
     if (crosses(v, s)) return false;
-  return domain_side(m_dom, c) > 0;
+  return m_loc->side(c) > 0;
 }
 
 // Eq. 6 signed distance from the particle to the line of segment s, if the particle is

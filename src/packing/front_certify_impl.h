@@ -137,7 +137,7 @@ bool Front_packer<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wall) 
       if (crosses(v, s)) {
         (touches_by_construction(s, d, e) || s == wall ? rounding : outside) = true;
       }
-    if (!m_segs_near.empty() && domain_side(m_dom, c) <= 0) outside = true;
+    if (!m_segs_near.empty() && m_loc->side(c) <= 0) outside = true;
     if (outside) return false;
     overlapped(v, c, cand.radius, d, e, m_over);
     // Overlaps of rounding size with particles other than d and e (a lattice neighbour

@@ -13,7 +13,7 @@ bool Front_packer<K>::place_first(Candidate& cand, Vec2 c, int touching) {
   // contained() checks every boundary segment near the particle (P0's ring included) and,
   // if there is one, the centre; with none near, the first particles have no neighbour
   // inside to vouch for them, so the centre is checked here.
-  if (!contained(v, c, cand.radius) || (m_segs_near.empty() && domain_side(m_dom, c) <= 0)) return false;
+  if (!contained(v, c, cand.radius) || (m_segs_near.empty() && m_loc->side(c) <= 0)) return false;
   overlapped(v, c, cand.radius, touching, -2, m_over);
   if (!m_over.empty()) return false;
   accept(cand, c, false);
@@ -78,40 +78,104 @@ bool Front_packer<K>::start_front() {
     m_c0 = m_ib_ref;
   } else {  // §3.2.1: three mutually touching particles, P1 -> P2 -> P3 -> P1
     Vec2 c0 = mode == "seed" ? m_p.seed_point : inner_centre(m_dom);
-    if (mode == "seed" && domain_side(m_dom, c0) <= 0)
+    if (mode == "seed" && m_loc->side(c0) <= 0)
       throw Input_error("initial_front.seed: the seed point is not inside the domain");
-    for (int attempt = 0; attempt < 64 && m_out.particles.count() == 0; ++attempt) {
-      m_src.next(cand);
-      place_first(cand, c0);
-    }
-    if (m_out.particles.count() == 0) return false;
-    for (int attempt = 0; attempt < 64 && m_out.particles.count() == 1; ++attempt) {
-      m_src.next(cand);
-      const Vec2 dir{4 * (m_out.particles.radius[0] + cand.radius), 0};
-      const auto pc = place_along_ray<K>(Element::polygon(m_out.particles.poly(0), m_out.particles.center[0]),
-                                         cand.view(), m_out.particles.center[0], dir, m_scratch);
-      if (!pc) continue;
-      Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
-      if (!place_first(cand, q, 0) && !fast && repair(cand, q, 0, 0)) place_first(cand, q, 0);
-    }
-    if (m_out.particles.count() < 2) return false;
-    const int n1 = new_node(0), n2 = new_node(1);
-    link(n1, n2);
-    link(n2, n1);
-    m_front_size = 2;
-    m_cursor = n2;  // segment P2 -> P1 places P3 (P1, P2, P3 counter-clockwise)
-    m_c0 = c0;
+    if (!seed_front(cand, c0)) return false;
   }
   // Eq. 17: inscribed radius about c0 = distance to the nearest boundary segment.
-  m_r_eb = HUGE_VAL;
-  for (const Boundary_segment& b : m_segs) {
-    const Vec2 t = b.b - b.a;
-    const double l2 = norm2(t);
-    const double u = l2 > 0 ? std::clamp(dot(m_c0 - b.a, t) / l2, 0.0, 1.0) : 0.0;
-    m_r_eb = std::min(m_r_eb, norm(m_c0 - (b.a + u * t)));
-  }
-  if (!(domain_side(m_dom, m_c0) > 0)) m_r_eb = 0;  // c0 outside (an IB centroid): no shortcut
+  m_r_eb = m_loc->side(m_c0) > 0 ? m_loc->distance(m_c0, HUGE_VAL) : 0;  // c0 outside (an IB centroid): no shortcut
   return true;
+}
+
+template <class K>
+bool Front_packer<K>::seed_front(Candidate& cand, Vec2 c0, double room) {
+  const std::size_t n0 = m_out.particles.count();
+  // With a room radius, a draw larger than the room is shrunk to fit if its own size
+  // range allows; the room is at least the smallest circumradius, so some draw fits.
+  auto fit = [&] {
+    if (cand.radius <= room) return true;
+    const Shape_spec& sp = m_p.particles.shapes[cand.shape];
+    const double smin = sp.has_size ? sp.size.min : m_p.particles.size.min;
+    const double s = cand.size * (room / cand.radius) * (1 - 1e-12);
+    if (s < smin) return false;
+    cand.resize(s);
+    return cand.radius <= room;
+  };
+  for (int attempt = 0; attempt < 64 && m_out.particles.count() == n0; ++attempt) {
+    m_src.next(cand);
+    if (fit()) place_first(cand, c0);
+  }
+  if (m_out.particles.count() == n0) return false;
+  const int p1 = static_cast<int>(n0);
+  // P2 beside P1, along +x first, then turning by 45 degrees (a pocket may be narrow).
+  for (int attempt = 0; attempt < 64 && m_out.particles.count() == n0 + 1; ++attempt) {
+    m_src.next(cand);
+    double sn, cs;
+    detmath::sincos((attempt % 8) * detmath::pi / 4, sn, cs);
+    const double L = 4 * (m_out.particles.radius[p1] + cand.radius);
+    const auto pc = place_along_ray<K>(Element::polygon(m_out.particles.poly(p1), m_out.particles.center[p1]),
+                                       cand.view(), m_out.particles.center[p1], Vec2{L * cs, L * sn}, m_scratch);
+    if (!pc) continue;
+    Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+    if (!place_first(cand, q, p1) && !fast && repair(cand, q, p1, p1)) place_first(cand, q, p1);
+  }
+  m_c0 = c0;
+  if (m_out.particles.count() < n0 + 2) return true;  // a lone particle: no front, but progress
+  const int n1 = new_node(p1), n2 = new_node(p1 + 1);
+  link(n1, n2);
+  link(n2, n1);
+  m_front_size = 2;
+  m_cursor = n2;  // segment P2 -> P1 places P3 (P1, P2, P3 counter-clockwise)
+  return true;
+}
+
+template <class K>
+bool Front_packer<K>::reseed(Candidate& cand) {
+  const double T = smallest_circumradius(m_p.particles);
+  const auto& ps = m_out.particles;
+  auto obstacles = [&] {
+    return Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()};
+  };
+  if (!m_field) m_field = std::make_unique<Clearance_field>(*m_loc, 2 * m_src.max_radius());
+  for (;;) {
+    while (m_room_next < m_room.size()) {
+      const Room r = m_room[m_room_next++];
+      m_field->update(obstacles());
+      const double g = m_field->eval(r.centre, T);
+      if (g < T) continue;  // filled since the sweep
+      // The old front is dead: a new one starts here, on its own.
+      for (Node& nd : m_nodes) nd.alive = false;
+      m_front_size = 0;
+      m_heap = {};
+      m_killed.clear();
+      m_revivals = 0;
+      m_consecutive_dead = 0;
+      m_layer_wall = -2;
+      m_particle_front = true;
+      ++m_out.stats.reseeds;
+      if (m_trace) std::fprintf(stderr, "reseed at (%g, %g), clearance %g\n", r.centre.x, r.centre.y, g);
+      if (!seed_front(cand, r.centre, g)) continue;
+      m_r_eb = g;  // Eq. 17 about the new centre: the empty disc is inside the domain
+      if (m_open) {
+        m_lowest = true;  // a pocket fills lowest first
+        for (int k = 0; k < static_cast<int>(m_nodes.size()); ++k)
+          if (m_nodes[k].alive) schedule(k);
+      }
+      m_src.next(cand);
+      return true;
+    }
+    if (m_out.stats.room_sweeps >= tol::max_room_sweeps) {
+      m_out.stats.room_left = true;
+      return false;
+    }
+    ++m_out.stats.room_sweeps;
+    m_field->update(obstacles());
+    long evals = 0;
+    m_room = find_room(*m_field, T, &evals);
+    m_room_next = 0;
+    m_out.stats.room_evaluations += evals;
+    if (m_room.empty()) return false;
+  }
 }
 
 template <class K>

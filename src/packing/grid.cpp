@@ -14,14 +14,61 @@ void Cell_index::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
 }
 
 void Particle_grid::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
-  m_index.init(lo, hi, h, max_cells);
-  m_head.assign(static_cast<std::size_t>(m_index.cells()), -1);
+  m_lo = lo;
+  m_h = h;
+  const double nx = std::floor(std::max(hi.x - lo.x, h) / h) + 1, ny = std::floor(std::max(hi.y - lo.y, h) / h) + 1;
+  // Beyond 2^62 cells the keys would overflow: such a grid is coarsened (never in practice).
+  const double cap = 4.0e18;
+  const double grow = nx * ny > cap ? std::sqrt(nx * ny / cap) : 1.0;
+  m_h = h * grow;
+  m_nx = static_cast<std::int64_t>(nx / grow) + 1;
+  m_ny = static_cast<std::int64_t>(ny / grow) + 1;
+  m_dense = static_cast<double>(m_nx) * static_cast<double>(m_ny) <= static_cast<double>(max_cells);
   m_next.clear();
+  m_used = 0;
+  if (m_dense) {
+    m_head.assign(static_cast<std::size_t>(m_nx * m_ny), -1);
+    m_keys.clear();
+  } else {
+    m_head.assign(1024, -1);
+    m_keys.assign(1024, empty_key);
+    m_mask = 1023;
+  }
+}
+
+void Particle_grid::grow() {
+  std::vector<std::int64_t> keys;
+  std::vector<int> heads;
+  keys.swap(m_keys);
+  heads.swap(m_head);
+  m_keys.assign(2 * keys.size(), empty_key);
+  m_head.assign(2 * keys.size(), -1);
+  m_mask = m_keys.size() - 1;
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    if (keys[k] != empty_key) {
+      const std::size_t slot = find(keys[k]);
+      m_keys[slot] = keys[k];
+      m_head[slot] = heads[k];
+    }
 }
 
 void Particle_grid::insert(int id, Vec2 c) {
   if (static_cast<int>(m_next.size()) <= id) m_next.resize(id + 1, -1);
-  const int k = m_index.cell(m_index.cx(c.x), m_index.cy(c.y));
+  std::size_t k;
+  if (m_dense) {
+    k = static_cast<std::size_t>(iy(c.y) * m_nx + ix(c.x));
+  } else {
+    const std::int64_t key = ix(c.x) * m_ny + iy(c.y);
+    k = find(key);
+    if (m_keys[k] == empty_key) {
+      if (2 * (m_used + 1) > m_keys.size()) {
+        grow();
+        k = find(key);
+      }
+      m_keys[k] = key;
+      ++m_used;
+    }
+  }
   m_next[id] = m_head[k];
   m_head[k] = id;
 }

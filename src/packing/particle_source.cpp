@@ -1,6 +1,7 @@
 #include "afpack/packing/particle_source.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "afpack/core/detmath.h"
 
@@ -38,6 +39,33 @@ void Particle_source::next(Candidate& c) {
   const double size = (spec.has_size ? spec.size : m_params.size).sample(m_rng);
   c.angle_deg = m_params.rotation.sample(m_rng);
   c.resize(size);
+}
+
+double smallest_circumradius(const Particle_params& p) {
+  double r = HUGE_VAL;
+  for (const Shape_spec& s : p.shapes)
+    if (s.fraction > 0) r = std::min(r, s.has_size ? s.size.min : p.size.min);
+  return r;
+}
+
+double smallest_inradius(const Particle_params& p) {
+  double r = HUGE_VAL;
+  for (const Shape_spec& s : p.shapes) {
+    if (!(s.fraction > 0)) continue;
+    const double smin = s.has_size ? s.size.min : p.size.min;
+    double d = HUGE_VAL;
+    if (s.random_min > 0) {
+      continue;  // drawn anew each time: no fixed inradius
+    } else {
+      const Poly_view v = s.ref.view();
+      for (int i = 0; i < v.n; ++i) {
+        const Vec2 a = v[i], t = v[(i + 1) % v.n] - a;
+        d = std::min(d, cross(t, Vec2{0, 0} - a) / norm(t));
+      }
+    }
+    r = std::min(r, d * smin);
+  }
+  return r;
 }
 
 double Particle_source::max_radius() const {

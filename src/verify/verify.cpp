@@ -12,6 +12,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include "afpack/packing/grid.h"
+#include "afpack/domain/locator.h"
+#include "afpack/stats/empty_disc.h"
 
 namespace afpack {
 
@@ -90,7 +92,21 @@ std::string Verify_report::to_json() const {
   for (std::size_t i = 0; i < violations.size(); ++i) s += (i ? ", " : "") + jstr(violations[i]);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.3f", time_s);
-  return s + "], \"time_s\": " + buf + "}";
+  return s + "], \"largest_empty_disc\": " + led_json() + ", \"time_s\": " + buf + "}";
+}
+
+std::string Verify_report::led_json() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "{\"radius\": %s, \"upper_bound\": %s, \"center\": [%s, %s], \"mean_circumradius\": %s, "
+                "\"relative\": %s, \"relative_upper_bound\": %s, \"tolerance\": %s, \"evaluations\": %ld, "
+                "\"time_s\": %.3f}",
+                format_double(led_radius).c_str(), format_double(led_upper).c_str(), format_double(led_centre.x).c_str(),
+                format_double(led_centre.y).c_str(), format_double(mean_radius).c_str(),
+                format_double(mean_radius > 0 ? led_radius / mean_radius : 0).c_str(),
+                format_double(mean_radius > 0 ? led_upper / mean_radius : 0).c_str(), format_double(led_tolerance).c_str(),
+                led_evaluations, led_time_s);
+  return buf;
 }
 
 Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& particles) {
@@ -129,11 +145,9 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
   // the domain (then the connected interior is, and the closed particle in the closed domain).
   Vec2 lo, hi;
   domain.bbox(lo, hi);
-  const auto segs = domain.segments();
-  std::vector<std::pair<Vec2, Vec2>> sp;
-  for (const auto& s : segs) sp.push_back({s.a, s.b});
-  Segment_grid sg;
-  sg.init(lo, hi, std::max(2 * rmax, 1e-300), sp);
+  const Domain_locator loc(domain, rmax > 0 ? 2 * rmax : 1e-3 * norm(hi - lo));
+  const auto& segs = loc.segments();
+  const Segment_grid& sg = loc.grid();
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (!ok[i]) continue;
     const Poly_view v{ps[i].data(), (int)ps[i].size()};
@@ -144,7 +158,7 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
       if (polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap) out = true;
     });
     Vec2 q;
-    if (!out && (!interior_point(v, q) || domain_side(domain, q) <= 0)) out = true;
+    if (!out && (!interior_point(v, q) || loc.side(q) <= 0)) out = true;
     if (out) {
       ++r.outside;
       note("particle " + std::to_string(i + 1) + " is not inside the domain");
@@ -176,6 +190,36 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
       }
     });
     g.insert(static_cast<int>(i), centre[i]);
+  }
+  // Largest empty disc, over the convex particles (the others were counted as faults).
+  {
+    const auto t1 = std::chrono::steady_clock::now();
+    std::vector<Vec2> verts;
+    std::vector<std::uint32_t> first{0};
+    std::vector<Vec2> cs;
+    std::vector<float> rs;
+    double rsum = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (!ok[i]) continue;
+      verts.insert(verts.end(), ps[i].begin(), ps[i].end());
+      first.push_back(static_cast<std::uint32_t>(verts.size()));
+      cs.push_back(centre[i]);
+      float rf = static_cast<float>(rad[i]);
+      if (static_cast<double>(rf) < rad[i]) rf = std::nextafter(rf, HUGE_VALF);
+      rs.push_back(rf);
+      rsum += rad[i];
+    }
+    r.mean_radius = cs.empty() ? 0 : rsum / static_cast<double>(cs.size());
+    Clearance_field field(loc, rmax > 0 ? 2 * rmax : loc.grid().index().side());
+    field.update({verts.data(), first.data(), cs.data(), rs.data(), cs.size()});
+    // 1e-3 of the mean size: far below what separates "room" from "no room".
+    r.led_tolerance = 1e-3 * (r.mean_radius > 0 ? r.mean_radius : norm(hi - lo));
+    const Empty_disc e = largest_empty_disc(field, r.led_tolerance);
+    r.led_radius = e.radius;
+    r.led_upper = e.upper;
+    r.led_centre = e.centre;
+    r.led_evaluations = e.evaluations;
+    r.led_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
   r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;

@@ -29,6 +29,13 @@ constexpr int front_window = 64;
 /// A candidate that closes this many segments in a row is replaced by a fresh draw, so
 /// one unplaceable particle cannot close the whole front.
 constexpr int candidate_max_failures = 8;
+/// In a front of at most 2 * candidate_max_failures segments, a candidate is redrawn
+/// after failing on all but one segment, and the segments it closed reopen, at most this
+/// many times per front: a few oversized draws cannot kill a young front.
+constexpr int small_front_revivals = 64;
+/// Completeness pass: searches for room (an empty disc of the smallest circumradius),
+/// each followed by new fronts at the room found. Beyond this the report says room is left.
+constexpr int max_room_sweeps = 64;
 /// Broad phase (Fig. 13): discs are compared with this relative margin so that the
 /// rounding of radii and centres can never discard a touching pair.
 constexpr double broad_margin = 1e-9;

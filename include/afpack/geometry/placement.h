@@ -1,6 +1,7 @@
 // Placing a new particle in contact with two front elements (Xia §2.2, Alg. 3, Fig. 4):
 // two polygons (4A), a polygon and a boundary line (4B), two lines (4C).
 #pragma once
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -36,9 +37,14 @@ struct Placement_scratch {
 ///    (all of it touches both), its end points and its points nearest ref(d) and ref(e)
 ///    are the candidates, so on a lattice the site beside d is chosen.
 /// Returns nullopt when the loci do not meet on the admissible side ("no placement").
+/// `admit`, if set, vetoes candidates (in double): the best admitted one is returned.
+/// A compound element (the convex pieces of a non-convex P0) uses it to drop points
+/// inside another piece's locus, so the point touching the compound is found even when
+/// the best point of one piece pair lies inside a neighbouring piece.
 template <class K>
 std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
-                                         Placement_scratch<K>& scratch);
+                                         Placement_scratch<K>& scratch,
+                                         const std::function<bool(Vec2)>& admit = {});
 
 /// The point c on the segment origin -> origin + dir farthest along it such that the
 /// particle at c touches d (the first-front construction of Fig. 7A: P2 beside P1).

@@ -19,6 +19,10 @@ class Cell_index {
   int cy(double y) const { return clampi(static_cast<long>(std::floor((y - m_lo.y) / m_h)), m_ny); }
   int cell(int ix, int iy) const { return iy * m_nx + ix; }
   std::int64_t cells() const { return static_cast<std::int64_t>(m_nx) * m_ny; }
+  int nx() const { return m_nx; }
+  int ny() const { return m_ny; }
+  double side() const { return m_h; }
+  Vec2 centre(int ix, int iy) const { return {m_lo.x + (ix + 0.5) * m_h, m_lo.y + (iy + 0.5) * m_h}; }
 
  private:
   static int clampi(long v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : static_cast<int>(v)); }
@@ -27,6 +31,10 @@ class Cell_index {
   int m_nx = 1, m_ny = 1;
 };
 
+// Cells of side h (never coarsened). Dense (a head per cell) when the domain's bounding
+// box needs at most max_cells cells; otherwise hashed on the occupied cells only, so
+// particles that are tiny against the domain still find few neighbours per cell (no
+// crowded cells, memory proportional to the particles).
 class Particle_grid {
  public:
   void init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells);
@@ -35,16 +43,52 @@ class Particle_grid {
   /// [c - r, c + r]; r must be >= (query radius + largest particle radius).
   template <class F>
   void query(Vec2 c, double r, F&& f) const {
-    const int x0 = m_index.cx(c.x - r), x1 = m_index.cx(c.x + r);
-    const int y0 = m_index.cy(c.y - r), y1 = m_index.cy(c.y + r);
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix)
-        for (int id = m_head[m_index.cell(ix, iy)]; id >= 0; id = m_next[id]) f(id);
+    const std::int64_t x0 = ix(c.x - r), x1 = ix(c.x + r), y0 = iy(c.y - r), y1 = iy(c.y + r);
+    if (m_dense) {
+      for (std::int64_t y = y0; y <= y1; ++y)
+        for (std::int64_t x = x0; x <= x1; ++x)
+          for (int id = m_head[static_cast<std::size_t>(y * m_nx + x)]; id >= 0; id = m_next[id]) f(id);
+      return;
+    }
+    // A box larger than the occupied cells: scan those instead of the box.
+    if (static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) > static_cast<double>(m_used)) {
+      for (std::size_t k = 0; k < m_keys.size(); ++k) {
+        if (m_keys[k] == empty_key) continue;
+        const std::int64_t x = m_keys[k] / m_ny, y = m_keys[k] % m_ny;
+        if (x < x0 || x > x1 || y < y0 || y > y1) continue;
+        for (int id = m_head[k]; id >= 0; id = m_next[id]) f(id);
+      }
+      return;
+    }
+    for (std::int64_t y = y0; y <= y1; ++y)
+      for (std::int64_t x = x0; x <= x1; ++x) {
+        const std::size_t k = find(x * m_ny + y);
+        if (m_keys[k] != empty_key)
+          for (int id = m_head[k]; id >= 0; id = m_next[id]) f(id);
+      }
   }
+  bool dense() const { return m_dense; }
 
  private:
-  Cell_index m_index;
+  static constexpr std::int64_t empty_key = -1;
+  std::int64_t ix(double x) const { return clamp(std::floor((x - m_lo.x) / m_h), m_nx); }
+  std::int64_t iy(double y) const { return clamp(std::floor((y - m_lo.y) / m_h), m_ny); }
+  static std::int64_t clamp(double v, std::int64_t n) {
+    return v < 0 ? 0 : (v >= static_cast<double>(n) ? n - 1 : static_cast<std::int64_t>(v));
+  }
+  std::size_t find(std::int64_t key) const {  // open addressing, linear probing
+    std::size_t k = static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 20) & m_mask;
+    while (m_keys[k] != empty_key && m_keys[k] != key) k = (k + 1) & m_mask;
+    return k;
+  }
+  void grow();
+  Vec2 m_lo;
+  double m_h = 1;
+  std::int64_t m_nx = 1, m_ny = 1;
+  bool m_dense = true;
   std::vector<int> m_head, m_next;
+  std::vector<std::int64_t> m_keys;  // hashed mode: cell key x * ny + y per slot
+  std::size_t m_mask = 0, m_used = 0;
 };
 
 class Segment_grid {
@@ -63,6 +107,10 @@ class Segment_grid {
         for (int i = m_start[k]; i < m_start[k + 1]; ++i) f(m_items[i]);
       }
   }
+  const Cell_index& index() const { return m_index; }
+  /// The segments binned in cell k: [begin, end) of indices.
+  const int* cell_begin(int k) const { return m_items.data() + m_start[k]; }
+  const int* cell_end(int k) const { return m_items.data() + m_start[k + 1]; }
 
  private:
   Cell_index m_index;

@@ -71,6 +71,10 @@ struct Pack_stats {
   long exact_handoffs = 0;      ///< decisions handed to an exact predicate
   long resampled = 0;           ///< candidates dropped after failing on 8 segments in a row
   bool iteration_cap = false;   ///< safety cap hit (should never happen)
+  long reseeds = 0;             ///< completeness pass: new fronts started where room was left
+  long room_sweeps = 0;         ///< completeness pass: searches for room
+  long room_evaluations = 0;    ///< clearance evaluations of those searches
+  bool room_left = false;       ///< the pass gave up with room left (should never happen)
   double time_s = 0;
 };
 

@@ -39,6 +39,13 @@ struct Candidate {
   Poly_view view() const { return {offsets.data(), static_cast<int>(offsets.size())}; }
 };
 
+/// The smallest circumradius any draw can have (the smallest size of a shape that is
+/// drawn at all): an empty disc this large holds a particle in any orientation.
+double smallest_circumradius(const Particle_params& p);
+/// The smallest inscribed radius about the reference point over the fixed shapes at their
+/// smallest size (random shapes are skipped; +inf if all are random); for messages.
+double smallest_inradius(const Particle_params& p);
+
 class Particle_source {
  public:
   Particle_source(const Particle_params& p, std::uint64_t seed);

@@ -14,10 +14,19 @@ struct Verify_report {
   long touching_pairs = 0;     ///< exact zero gap (boundaries meet, interiors disjoint)
   double max_penetration = 0;  ///< deepest overlap (minimum translation distance), domain units
   double min_gap = -1;         ///< smallest positive distance between neighbours (-1: none)
+  /// Largest disc inside the domain overlapping no particle: certified bounds
+  /// [led_radius, led_upper] (branch and bound on the 1-Lipschitz clearance, to
+  /// led_tolerance), its centre, and the mean circumradius of the particles (about their
+  /// vertex mean) that `relative` divides by.
+  double led_radius = 0, led_upper = 0, led_tolerance = 0, mean_radius = 0;
+  Vec2 led_centre;
+  long led_evaluations = 0;
+  double led_time_s = 0;
   std::vector<std::string> violations;  ///< the first few, human-readable
   double time_s = 0;
   bool certified() const { return overlapping_pairs == 0 && outside == 0 && nonconvex == 0; }
   std::string to_json() const;
+  std::string led_json() const;  ///< the largest_empty_disc object
 };
 
 /// `domain` must be validated. Particles may be CW or CCW; non-convex ones are counted

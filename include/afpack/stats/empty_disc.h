@@ -1,0 +1,79 @@
+// The largest empty disc of a packing, and "room": discs inside the domain that overlap
+// no particle. Both are branch and bound over square cells with the clearance
+//   g(q) = min(signed distance from q to each particle, signed distance to the boundary)
+// (negative inside a particle or outside the domain), which is 1-Lipschitz, so its max
+// over a cell of half-diagonal delta is <= g(centre) + delta; where g >= 0 it is the
+// radius of the largest empty disc centred at q.
+// Distances are computed in double; the bounds reported are widened by a rounding
+// margin (1e-12 of the coordinates' magnitude), so [radius, upper] certainly holds
+// the true largest radius.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "afpack/core/vec2.h"
+#include "afpack/domain/locator.h"
+#include "afpack/packing/grid.h"
+#include <cmath>
+
+namespace afpack {
+
+/// Convex particles stored flat (as Particle_set stores them).
+struct Obstacles {
+  const Vec2* verts = nullptr;
+  const std::uint32_t* first = nullptr;  ///< n + 1 offsets
+  const Vec2* centre = nullptr;          ///< a point inside each particle
+  const float* radius = nullptr;         ///< >= the farthest vertex from centre
+  std::size_t n = 0;
+  Poly_view poly(std::size_t i) const { return {verts + first[i], static_cast<int>(first[i + 1] - first[i])}; }
+};
+
+/// The clearance g over a growing set of particles (a grid of their centres).
+class Clearance_field {
+ public:
+  /// cell: grid side, about twice the largest particle radius.
+  Clearance_field(const Domain_locator& loc, double cell);
+  /// Indexes the particles of obs not yet indexed (obs may have grown or moved).
+  void update(const Obstacles& obs);
+  /// A value >= g(q), equal to g(q) (up to double rounding) unless it is < stop_below
+  /// (outside the domain: capped at a few cells below zero).
+  double eval(Vec2 q, double stop_below = -HUGE_VAL) const;
+  const Domain_locator& locator() const { return m_loc; }
+  double rmax() const { return m_rmax; }
+  std::size_t particles() const { return m_obs.n; }
+
+ private:
+  const Domain_locator& m_loc;
+  Obstacles m_obs;
+  Particle_grid m_grid;
+  double m_rmax = 0;
+};
+
+struct Empty_disc {
+  double radius = 0;  ///< certified lower bound: a disc of this radius at `centre` is empty
+  double upper = 0;   ///< certified upper bound on the largest empty disc
+  Vec2 centre;
+  long evaluations = 0;
+};
+
+/// Largest empty disc to within `tolerance` (absolute): upper - radius <= tolerance
+/// plus the rounding margin.
+Empty_disc largest_empty_disc(const Clearance_field& g, double tolerance);
+
+struct Room {
+  Vec2 centre;
+  double clearance;  ///< g(centre) >= the threshold asked for
+};
+
+/// Relative resolution of find_room: cells whose half-diagonal is below this times the
+/// threshold are not refined further. A finer one costs cells along ridges of the
+/// clearance that lie just below the threshold (parallel edges), without end.
+constexpr double room_resolution = 1e-4;
+
+/// Points whose clearance is >= threshold. Cells are refined until their half-diagonal
+/// is below room_resolution * threshold, so every empty disc of radius >=
+/// threshold * (1 + room_resolution) has its centre in a cell that reported a point.
+/// Sorted by clearance, largest first; at most one point per cell of the search.
+std::vector<Room> find_room(const Clearance_field& g, double threshold, long* evaluations = nullptr);
+
+}  // namespace afpack

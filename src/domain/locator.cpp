@@ -1,0 +1,106 @@
+#include "afpack/domain/locator.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace afpack {
+
+namespace {
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using P = K::Point_2;
+P pt(Vec2 v) { return P(v.x, v.y); }
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 t = b - a;
+  const double l2 = norm2(t);
+  const double u = l2 > 0 ? std::clamp(dot(p - a, t) / l2, 0.0, 1.0) : 0.0;
+  return norm(p - (a + u * t));
+}
+}  // namespace
+
+Domain_locator::Domain_locator(const Domain& d, double h) : m_dom(d), m_segs(d.segments()) {
+  d.bbox(m_lo, m_hi);
+  m_diam = norm(m_hi - m_lo);
+  std::vector<std::pair<Vec2, Vec2>> sp;
+  sp.reserve(m_segs.size());
+  for (const auto& s : m_segs) sp.push_back({s.a, s.b});
+  m_grid.init(m_lo, m_hi, h, sp);
+  m_seen.assign(m_segs.size(), 0);
+  const Cell_index& ci = m_grid.index();
+  m_centre.assign(static_cast<std::size_t>(ci.cells()), 0);
+  // Each row: from a point left of the bounding box (outside), centre to centre; the
+  // connector between two centres lies in their two cells, so only their segments can
+  // cross it. A degenerate connector (through a vertex, along a segment) falls back to
+  // the exact global test for that centre.
+  for (int iy = 0; iy < ci.ny(); ++iy) {
+    Vec2 u{m_lo.x - ci.side(), ci.centre(0, iy).y};
+    int prev = -1;
+    for (int ix = 0; ix < ci.nx(); ++ix) {
+      const Vec2 v = ci.centre(ix, iy);
+      const int cells[2] = {ci.cell(ix, iy), ix > 0 ? ci.cell(ix - 1, iy) : -1};
+      bool degenerate = prev == 0;
+      const int n = degenerate ? 0 : crossings(u, v, cells, ix > 0 ? 2 : 1, degenerate);
+      const int here = degenerate ? domain_side(d, v) : (n % 2 ? -prev : prev);
+      m_centre[static_cast<std::size_t>(cells[0])] = static_cast<std::int8_t>(here);
+      prev = here;
+      u = v;
+    }
+  }
+}
+
+// Proper crossings of segment u -> v with the segments of the given cells (each counted
+// once); `degenerate` is set if the closed segments touch in any other way.
+int Domain_locator::crossings(Vec2 u, Vec2 v, const int* cells, int ncells, bool& degenerate) const {
+  ++m_stamp;
+  int n = 0;
+  const P pu = pt(u), pv = pt(v);
+  for (int c = 0; c < ncells; ++c)
+    for (const int* it = m_grid.cell_begin(cells[c]); it != m_grid.cell_end(cells[c]); ++it) {
+      if (m_seen[*it] == m_stamp) continue;
+      m_seen[*it] = m_stamp;
+      const P a = pt(m_segs[*it].a), b = pt(m_segs[*it].b);
+      const auto o1 = CGAL::orientation(a, b, pu), o2 = CGAL::orientation(a, b, pv);
+      const auto o3 = CGAL::orientation(pu, pv, a), o4 = CGAL::orientation(pu, pv, b);
+      if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR) {
+        if (o1 != o2 && o3 != o4) ++n;
+        continue;
+      }
+      if (CGAL::do_intersect(K::Segment_2(a, b), K::Segment_2(pu, pv))) {
+        degenerate = true;
+        return n;
+      }
+    }
+  return n;
+}
+
+int Domain_locator::side(Vec2 p) const {
+  if (p.x < m_lo.x || p.x > m_hi.x || p.y < m_lo.y || p.y > m_hi.y) return -1;
+  const Cell_index& ci = m_grid.index();
+  const int ix = ci.cx(p.x), iy = ci.cy(p.y), k = ci.cell(ix, iy);
+  const int s = m_centre[static_cast<std::size_t>(k)];
+  if (s == 0) return domain_side(m_dom, p);
+  const P pp = pt(p);
+  for (const int* it = m_grid.cell_begin(k); it != m_grid.cell_end(k); ++it) {
+    const P a = pt(m_segs[*it].a), b = pt(m_segs[*it].b);
+    if (CGAL::orientation(a, b, pp) == CGAL::COLLINEAR && CGAL::collinear_are_ordered_along_line(a, pp, b)) return 0;
+  }
+  bool degenerate = false;
+  const int n = crossings(ci.centre(ix, iy), p, &k, 1, degenerate);
+  if (degenerate) return domain_side(m_dom, p);
+  return n % 2 ? -s : s;
+}
+
+double Domain_locator::distance(Vec2 p, double limit) const {
+  double best = limit;
+  const double cells = std::pow(std::min(2 * limit, m_diam) / m_grid.index().side() + 2, 2);
+  if (cells > static_cast<double>(m_segs.size())) {  // a box wider than there are segments
+    for (const auto& s : m_segs) best = std::min(best, segment_distance(p, s.a, s.b));
+    return best;
+  }
+  m_grid.query(p, limit, [&](int s) { best = std::min(best, segment_distance(p, m_segs[s].a, m_segs[s].b)); });
+  return best;
+}
+
+}  // namespace afpack
