@@ -81,19 +81,21 @@ double Clearance_field::eval(Vec2 q, double stop_below) const {
   if (s < 0) return -m_loc.distance(q, 4 * m_rmax + m_loc.grid().index().side());
   double lim = std::max(2 * m_rmax, m_loc.grid().index().side());
   for (;;) {
-    double best = m_loc.distance(q, lim);
-    if (best < stop_below) return best;
+    // Particles first: most points lie inside one, which ends the search at once.
+    double best = lim;
     bool done = false;
     if (m_obs.n > 0)
       m_grid.query(q, best + m_rmax, [&](int j) {
         if (done) return;
-        const double dc = norm(q - m_obs.centre[j]);
-        if (dc - m_obs.radius[j] >= best) return;
+        const double reach = best + m_obs.radius[j];
+        if (norm2(q - m_obs.centre[j]) >= reach * reach) return;
         best = std::min(best, signed_polygon_distance(q, m_obs.poly(j)));
         // Inside (or on) a particle: particles do not overlap, so this is the minimum.
         if (best <= 0 || best < stop_below) done = true;
       });
-    if (best < lim || done || lim >= m_loc.diameter()) return best;
+    if (done) return best;
+    best = m_loc.distance(q, best);
+    if (best < lim || lim >= m_loc.diameter()) return best;
     lim *= 4;
   }
 }

@@ -33,4 +33,12 @@ for k in filtered exact; do
   [ "$ov" = "00" ] || { echo "FAIL: bench-accuracy $k overlapping/outside = $ov"; fail=1; }
 done
 check open-method 0 '"method": "open"' "$bin" pack "$data/default.json" --out "$tmp/o2" --max-particles 200 --method open
+# Particles that cannot fit at all: exit 2, naming both inradii; nothing is written.
+cat > "$tmp/nofit.json" <<'JSON'
+{"domain": {"type": "rectangle", "width": 1, "height": 1}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 2}}}
+JSON
+check no-fit 2 "its inradius is 0.5, the smallest particle's inradius is 1.73" "$bin" pack "$tmp/nofit.json" --out "$tmp/nofit"
+[ ! -e "$tmp/nofit" ] || { echo "FAIL: no-fit wrote $tmp/nofit"; fail=1; }
+# verify reports the largest empty disc.
+check verify-led 0 '"largest_empty_disc": {"radius": ' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt"
 exit $fail
