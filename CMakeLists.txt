@@ -15,6 +15,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2")
 find_package(CGAL REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
 find_package(benchmark QUIET)
 
 # Same bits on every machine: no fused multiply-add contraction (determinism).
@@ -35,7 +36,7 @@ add_library(afpack_core STATIC
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp
   src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/stats/empty_disc.cpp src/io/outputs.cpp)
 target_include_directories(afpack_core PUBLIC include PRIVATE src)
-target_link_libraries(afpack_core PUBLIC CGAL::CGAL PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(afpack_core PUBLIC CGAL::CGAL Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
 # The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
 set_source_files_properties(src/domain/domain.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")

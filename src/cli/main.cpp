@@ -188,7 +188,7 @@ int cmd_pack(int argc, char** argv) {
                 {"rounding_repairs", st.rounding_repairs}, {"exact_handoffs", st.exact_handoffs},
                 {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap},
                 {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
-                {"room_evaluations", st.room_evaluations}};
+                {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s}};
   r["largest_empty_disc"] = nlohmann::ordered_json::parse(vr.led_json());
   // Room left: an empty disc at least the smallest circumradius (a particle of the
   // smallest size fits there in any orientation), to find_room's resolution.

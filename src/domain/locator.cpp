@@ -52,14 +52,18 @@ Domain_locator::Domain_locator(const Domain& d, double h) : m_dom(d), m_segs(d.s
 
 // Proper crossings of segment u -> v with the segments of the given cells (each counted
 // once); `degenerate` is set if the closed segments touch in any other way.
+// One cell lists a segment once; two cells (the constructor's row walk, single-threaded)
+// are deduplicated, so side() from several threads never writes shared state.
 int Domain_locator::crossings(Vec2 u, Vec2 v, const int* cells, int ncells, bool& degenerate) const {
-  ++m_stamp;
+  if (ncells > 1) ++m_stamp;
   int n = 0;
   const P pu = pt(u), pv = pt(v);
   for (int c = 0; c < ncells; ++c)
     for (const int* it = m_grid.cell_begin(cells[c]); it != m_grid.cell_end(cells[c]); ++it) {
-      if (m_seen[*it] == m_stamp) continue;
-      m_seen[*it] = m_stamp;
+      if (ncells > 1) {
+        if (m_seen[*it] == m_stamp) continue;
+        m_seen[*it] = m_stamp;
+      }
       const P a = pt(m_segs[*it].a), b = pt(m_segs[*it].b);
       const auto o1 = CGAL::orientation(a, b, pu), o2 = CGAL::orientation(a, b, pv);
       const auto o3 = CGAL::orientation(pu, pv, a), o4 = CGAL::orientation(pu, pv, b);

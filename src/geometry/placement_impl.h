@@ -162,7 +162,7 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
   // Picks the best admissible candidate not yet vetoed (rejected[i]); with `admit` the
   // selection repeats until a candidate is admitted (at most a few candidates).
   thread_local std::vector<char> rejected;
-  rejected.assign(scratch.candidates.size(), 0);
+  if (admit) rejected.assign(scratch.candidates.size(), 0);
   for (;;) {
     std::optional<P> best;
     std::size_t best_i = 0;
@@ -170,7 +170,7 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
     Vec2 best_cd;
     for (std::size_t i = 0; i < scratch.candidates.size(); ++i) {
       const P& c = scratch.candidates[i];
-      if (rejected[i] || !inner(d, c) || !inner(e, c)) continue;
+      if ((admit && rejected[i]) || !inner(d, c) || !inner(e, c)) continue;
       // Side and ranking (every admissible point is a valid placement; certification
       // follows): the distance right of the front line, in double. Within 1e-9 of the front
       // length squared counts as on the line, so rounded lattices choose as exact ones do.

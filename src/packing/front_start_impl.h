@@ -169,9 +169,13 @@ bool Front_packer<K>::reseed(Candidate& cand) {
       return false;
     }
     ++m_out.stats.room_sweeps;
+    const auto t0 = std::chrono::steady_clock::now();
     m_field->update(obstacles());
     long evals = 0;
-    m_room = find_room(*m_field, T, &evals);
+    // After the first search only its room cells can still hold room.
+    const std::vector<Room> last = std::move(m_room);
+    m_room = find_room(*m_field, T, &evals, m_out.stats.room_sweeps > 1 ? &last : nullptr);
+    m_out.stats.room_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     m_room_next = 0;
     m_out.stats.room_evaluations += evals;
     if (m_room.empty()) return false;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <queue>
+#include <thread>
 
 namespace afpack {
 
@@ -12,15 +14,15 @@ namespace {
 // boundary inside (the nearest edge line), the distance to it outside. 1-Lipschitz, so
 // cells deep inside a particle are pruned by it as well as empty ones are found.
 double signed_polygon_distance(Vec2 q, Poly_view p) {
-  double depth = HUGE_VAL;
+  double depth2 = HUGE_VAL;  // squared distance to the nearest edge line, while inside
   bool inside = true;
   for (int i = 0; i < p.n && inside; ++i) {
     const Vec2 t = p[(i + 1) % p.n] - p[i];
     const double c = cross(t, q - p[i]);
     inside = c >= 0;
-    depth = std::min(depth, c / norm(t));
+    depth2 = std::min(depth2, c * c / norm2(t));
   }
-  if (inside) return -depth;
+  if (inside) return -std::sqrt(depth2);
   double best = HUGE_VAL;
   for (int i = 0; i < p.n; ++i) {
     const Vec2 a = p[i], t = p[(i + 1) % p.n] - a;
@@ -35,7 +37,9 @@ struct Cell {
   Vec2 c;
   double half;  // half side
   double g;     // clearance value at c (>= true g)
-  double upper() const { return g + half * std::sqrt(2.0) * (1 + 1e-15); }
+  double ub;    // upper bound of g over the cell
+  int j;        // the particle nearest its centre (-1: none or the boundary), a hint for its children
+  double upper() const { return ub; }
   bool operator<(const Cell& o) const {  // max-heap on the upper bound, then position
     if (upper() != o.upper()) return upper() < o.upper();
     if (c.x != o.c.x) return c.x > o.c.x;
@@ -49,7 +53,10 @@ Cell root(const Clearance_field& f) {
   f.locator().domain().bbox(lo, hi);
   const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
   const Vec2 c = 0.5 * (lo + hi);
-  return {c, half, f.eval(c)};
+  double g;
+  int j = -1;
+  const double ub = f.cell_bound(c, half, -HUGE_VAL, g, j);
+  return {c, half, g, ub, j};
 }
 
 double margin(const Clearance_field& f) {
@@ -75,13 +82,58 @@ void Clearance_field::update(const Obstacles& obs) {
 }
 
 double Clearance_field::eval(Vec2 q, double stop_below) const {
+  int nearest = -1;
+  return eval(q, stop_below, nearest);
+}
+
+// Two bounds, the smaller wins: Lipschitz, g(centre) + half-diagonal; and convexity:
+// g <= sd_j for any particle j, and sd_j (signed distance to a convex set) is convex,
+// so its maximum over the square is at a corner. The latter prunes cells that the
+// nearest particle nearly covers, which the Lipschitz bound cannot; it is computed only
+// when the Lipschitz bound does not already prune (g >= stop_below).
+double Clearance_field::cell_bound(Vec2 q, double half, double stop_below, double& g, int& j) const {
+  g = eval(q, stop_below, j);
+  double ub = g + half * std::sqrt(2.0) * (1 + 1e-15);
+  if (j >= 0 && g >= stop_below) {
+    double m = -HUGE_VAL;
+    for (int k = 0; k < 4 && m < ub; ++k)
+      m = std::max(m, signed_polygon_distance({q.x + (k & 1 ? half : -half), q.y + (k & 2 ? half : -half)}, m_obs.poly(j)));
+    // Rounding of the corner distances: a relative margin far above double's error.
+    ub = std::min(ub, m + 1e-13 * (std::fabs(m) + half));
+  }
+  return ub;
+}
+
+double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
+  // A hint (the parent cell's particle) is tried first: a child's centre usually lies
+  // in the same particle, found without a grid query.
+  const int hint = nearest;
+  nearest = -1;
   const int s = m_loc.side(q);
   if (s == 0) return 0;
   // Outside: minus the distance to the boundary, capped (a value >= the true g).
   if (s < 0) return -m_loc.distance(q, 4 * m_rmax + m_loc.grid().index().side());
-  double lim = std::max(2 * m_rmax, m_loc.grid().index().side());
+  if (m_obs.n > 0) {
+    // Most points lie inside a particle, whose centre is then within its radius: that
+    // particle alone gives g (particles do not overlap), so look for it first.
+    double inside = 1;
+    auto test = [&](int j) {
+      if (inside <= 0) return;
+      const double r = m_obs.radius[j];
+      if (norm2(q - m_obs.centre[j]) > r * r) return;
+      const double d = signed_polygon_distance(q, m_obs.poly(j));
+      if (d <= 0) {
+        inside = d;
+        nearest = j;
+      }
+    };
+    if (hint >= 0 && static_cast<std::size_t>(hint) < m_obs.n) test(hint);
+    if (inside > 0) m_grid.query(q, m_rmax, test);
+    if (inside <= 0) return inside;
+  }
+  // Outside every particle: the nearest particle or boundary, searched in growing boxes.
+  double lim = std::max(m_rmax, m_loc.grid().index().side() / 2);
   for (;;) {
-    // Particles first: most points lie inside one, which ends the search at once.
     double best = lim;
     bool done = false;
     if (m_obs.n > 0)
@@ -89,12 +141,19 @@ double Clearance_field::eval(Vec2 q, double stop_below) const {
         if (done) return;
         const double reach = best + m_obs.radius[j];
         if (norm2(q - m_obs.centre[j]) >= reach * reach) return;
-        best = std::min(best, signed_polygon_distance(q, m_obs.poly(j)));
-        // Inside (or on) a particle: particles do not overlap, so this is the minimum.
-        if (best <= 0 || best < stop_below) done = true;
+        const double d = signed_polygon_distance(q, m_obs.poly(j));
+        if (d < best) {
+          best = d;
+          nearest = j;
+        }
+        if (best < stop_below) done = true;
       });
     if (done) return best;
-    best = m_loc.distance(q, best);
+    const double db = m_loc.distance(q, best);
+    if (db < best) {
+      best = db;
+      nearest = -1;  // the boundary is nearest
+    }
     if (best < lim || lim >= m_loc.diameter()) return best;
     lim *= 4;
   }
@@ -122,7 +181,11 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
     const double h = 0.5 * top.half;
     for (int k = 0; k < 4; ++k) {
       const Vec2 c{top.c.x + (k & 1 ? h : -h), top.c.y + (k & 2 ? h : -h)};
-      const Cell ch{c, h, f.eval(c)};
+      // Below radius - half-diagonal a child can neither raise the radius nor survive.
+      double g;
+      int j = top.j;
+      const double ub = f.cell_bound(c, h, r.radius - h * std::sqrt(2.0) * (1 + 1e-15), g, j);
+      const Cell ch{c, h, g, ub, j};
       ++r.evaluations;
       consider(ch);
       if (ch.upper() > r.radius + tolerance) q.push(ch);
@@ -133,28 +196,74 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
   return r;
 }
 
-std::vector<Room> find_room(const Clearance_field& f, double threshold, long* evaluations) {
-  std::vector<Room> out;
+std::vector<Room> find_room(const Clearance_field& f, double threshold, long* evaluations,
+                            const std::vector<Room>* restart) {
   const double resolution = room_resolution * threshold;
-  long evals = 1;
-  std::vector<Cell> stack{root(f)};
-  while (!stack.empty()) {
-    const Cell c = stack.back();
-    stack.pop_back();
+  // Refines one cell's subtree; pruned cells stay pruned whatever the order, so the
+  // subtrees are independent and the result does not depend on how they are shared out.
+  // Refines one cell: room (kept), pruned, or four children pushed to `next`.
+  auto step = [&](const Cell& c, std::vector<Cell>& next, std::vector<Room>& out, long& evals) {
     if (c.g >= threshold) {
-      out.push_back({c.c, c.g});
-      continue;
+      out.push_back({c.c, c.g, c.half});
+      return;
     }
-    if (c.upper() < threshold || c.half < resolution) continue;
+    if (c.upper() < threshold || c.half < resolution) return;
     const double h = 0.5 * c.half;
     for (int k = 0; k < 4; ++k) {
       const Vec2 p{c.c.x + (k & 1 ? h : -h), c.c.y + (k & 2 ? h : -h)};
       // Below threshold - half-diagonal the child cannot reach the threshold: the
       // evaluation may stop as soon as it knows that.
-      stack.push_back({p, h, f.eval(p, threshold - h * std::sqrt(2.0) * (1 + 1e-15))});
+      double g;
+      int j = c.j;
+      const double ub = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, j);
+      next.push_back({p, h, g, ub, j});
       ++evals;
     }
+  };
+  // Pruned cells stay pruned whatever the order, so subtrees are independent and the
+  // result does not depend on how they are shared out.
+  auto search = [&](std::vector<Cell> stack, std::vector<Room>& out, long& evals) {
+    while (!stack.empty()) {
+      const Cell c = stack.back();
+      stack.pop_back();
+      step(c, stack, out, evals);
+    }
+  };
+  std::vector<Room> out;
+  long evals = 0;
+  std::vector<Cell> start;
+  if (restart) {
+    for (const Room& r : *restart) {
+      double g;
+      int j = -1;
+      const double ub = f.cell_bound(r.centre, r.half, -HUGE_VAL, g, j);
+      start.push_back({r.centre, r.half, g, ub, j});
+      ++evals;
+    }
+  } else {
+    start.push_back(root(f));
+    ++evals;
   }
+  // Level by level until there are enough cells of one size to share, then the odd and
+  // even ones on two threads, each with its own output; merged and sorted, the result
+  // is the same as one thread's.
+  std::vector<Cell> level = std::move(start);
+  while (!level.empty() && level.size() < 64) {
+    std::vector<Cell> next;
+    for (const Cell& c : level) step(c, next, out, evals);
+    level.swap(next);
+  }
+  std::vector<Room> out2;
+  long evals2 = 0;
+  {
+    std::vector<Cell> a, b;
+    for (std::size_t i = 0; i < level.size(); ++i) (i % 2 ? b : a).push_back(level[i]);
+    std::thread t([&] { search(std::move(b), out2, evals2); });
+    search(std::move(a), out, evals);
+    t.join();
+  }
+  out.insert(out.end(), out2.begin(), out2.end());
+  evals += evals2;
   if (evaluations) *evaluations = evals;
   std::sort(out.begin(), out.end(), [](const Room& a, const Room& b) {
     if (a.clearance != b.clearance) return a.clearance > b.clearance;

@@ -74,6 +74,7 @@ struct Pack_stats {
   long reseeds = 0;             ///< completeness pass: new fronts started where room was left
   long room_sweeps = 0;         ///< completeness pass: searches for room
   long room_evaluations = 0;    ///< clearance evaluations of those searches
+  double room_time_s = 0;       ///< time in those searches (part of time_s)
   bool room_left = false;       ///< the pass gave up with room left (should never happen)
   double time_s = 0;
 };

@@ -38,6 +38,13 @@ class Clearance_field {
   /// A value >= g(q), equal to g(q) (up to double rounding) unless it is < stop_below
   /// (outside the domain: capped at a few cells below zero).
   double eval(Vec2 q, double stop_below = -HUGE_VAL) const;
+  /// The same, with the particle that attains it (-1: the boundary, or none); `nearest`
+  /// comes in as a hint (a particle likely to contain q, or -1).
+  double eval(Vec2 q, double stop_below, int& nearest) const;
+  /// An upper bound of g over the square of centre q and half side `half`, and g and j
+  /// as eval(q, stop_below, j) sets them. Where g < stop_below the bound is the
+  /// Lipschitz one only (the caller prunes such a cell anyway).
+  double cell_bound(Vec2 q, double half, double stop_below, double& g, int& j) const;
   const Domain_locator& locator() const { return m_loc; }
   double rmax() const { return m_rmax; }
   std::size_t particles() const { return m_obs.n; }
@@ -63,6 +70,7 @@ Empty_disc largest_empty_disc(const Clearance_field& g, double tolerance);
 struct Room {
   Vec2 centre;
   double clearance;  ///< g(centre) >= the threshold asked for
+  double half;       ///< half side of the search cell it was found in
 };
 
 /// Relative resolution of find_room: cells whose half-diagonal is below this times the
@@ -74,6 +82,10 @@ constexpr double room_resolution = 1e-4;
 /// is below room_resolution * threshold, so every empty disc of radius >=
 /// threshold * (1 + room_resolution) has its centre in a cell that reported a point.
 /// Sorted by clearance, largest first; at most one point per cell of the search.
-std::vector<Room> find_room(const Clearance_field& g, double threshold, long* evaluations = nullptr);
+/// `restart`: search only the cells of an earlier search's room. g only falls as
+/// particles are added, so every cell that search pruned stays without room: a later
+/// search over the same field need not look there again.
+std::vector<Room> find_room(const Clearance_field& g, double threshold, long* evaluations = nullptr,
+                            const std::vector<Room>* restart = nullptr);
 
 }  // namespace afpack
