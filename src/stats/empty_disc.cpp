@@ -160,38 +160,79 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
 }
 
 Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
-  Empty_disc r;
   const double eps = margin(f);
   tolerance = std::max(tolerance, 16 * eps);
-  std::priority_queue<Cell> q;
-  const Cell c0 = root(f);
-  r.evaluations = 1;
-  auto consider = [&](const Cell& c) {
-    if (c.g > r.radius) {
-      r.radius = c.g;
-      r.centre = c.c;
+  // One search: its best (radius, centre), and the largest bound left unrefined.
+  struct Best {
+    double radius = 0, upper = 0;
+    Vec2 centre;
+    long evaluations = 0;
+  };
+  auto consider = [](Best& b, const Cell& c) {
+    if (c.g > b.radius) {
+      b.radius = c.g;
+      b.centre = c.c;
     }
   };
-  consider(c0);
-  q.push(c0);
-  while (!q.empty()) {
-    const Cell top = q.top();
-    if (top.upper() <= r.radius + tolerance) break;
-    q.pop();
+  auto children = [&](const Cell& top, Best& b, auto&& push) {
     const double h = 0.5 * top.half;
     for (int k = 0; k < 4; ++k) {
       const Vec2 c{top.c.x + (k & 1 ? h : -h), top.c.y + (k & 2 ? h : -h)};
       // Below radius - half-diagonal a child can neither raise the radius nor survive.
       double g;
       int j = top.j;
-      const double ub = f.cell_bound(c, h, r.radius - h * std::sqrt(2.0) * (1 + 1e-15), g, j);
+      const double ub = f.cell_bound(c, h, b.radius - h * std::sqrt(2.0) * (1 + 1e-15), g, j);
       const Cell ch{c, h, g, ub, j};
-      ++r.evaluations;
-      consider(ch);
-      if (ch.upper() > r.radius + tolerance) q.push(ch);
+      ++b.evaluations;
+      consider(b, ch);
+      if (ch.upper() > b.radius + tolerance) push(ch);
+      else b.upper = std::max(b.upper, ch.upper());  // pruned: its bound still counts
     }
+  };
+  // Best-first within one block, carrying the best found so far: a small queue per
+  // block instead of one over the whole domain (cache-friendly at millions of cells).
+  auto block = [&](const Cell& c0, Best& b) {
+    std::priority_queue<Cell> q;
+    if (c0.upper() > b.radius + tolerance) q.push(c0);
+    else b.upper = std::max(b.upper, c0.upper());
+    while (!q.empty()) {
+      const Cell top = q.top();
+      if (top.upper() <= b.radius + tolerance) break;
+      q.pop();
+      children(top, b, [&](const Cell& ch) { q.push(ch); });
+    }
+    if (!q.empty()) b.upper = std::max(b.upper, q.top().upper());
+  };
+  // Blocks: the cells of the first level with at least 256, by level from the root.
+  Best main;
+  std::vector<Cell> level{root(f)};
+  main.evaluations = 1;
+  consider(main, level[0]);
+  while (!level.empty() && level.size() < 256) {
+    std::vector<Cell> next;
+    for (const Cell& c : level)
+      if (c.upper() > main.radius + tolerance) children(c, main, [&](const Cell& ch) { next.push_back(ch); });
+      else main.upper = std::max(main.upper, c.upper());
+    level.swap(next);
   }
-  r.upper = std::max(q.empty() ? r.radius : q.top().upper(), r.radius) + eps;
+  // Two threads, odd and even blocks, each in order with its own best: deterministic.
+  Best other = main;
+  other.evaluations = 0;
+  {
+    std::thread t([&] {
+      for (std::size_t i = 1; i < level.size(); i += 2) block(level[i], other);
+    });
+    for (std::size_t i = 0; i < level.size(); i += 2) block(level[i], main);
+    t.join();
+  }
+  const Best& w = other.radius > main.radius ? other : main;
+  Empty_disc r;
+  r.radius = w.radius;
+  r.centre = w.centre;
+  r.evaluations = main.evaluations + other.evaluations;
+  // Every cell was refined or pruned with its bound recorded; pruning used a best <=
+  // the final radius, so the largest recorded bound is <= radius + tolerance.
+  r.upper = std::max({main.upper, other.upper, r.radius}) + eps;
   r.radius = std::max(0.0, r.radius - eps);
   return r;
 }
