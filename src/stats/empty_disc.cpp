@@ -6,6 +6,9 @@
 #include <queue>
 #include <thread>
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
 namespace afpack {
 
 namespace {
@@ -131,9 +134,12 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
     if (inside > 0) m_grid.query(q, m_rmax, test);
     if (inside <= 0) return inside;
   }
-  // Outside every particle: the nearest particle or boundary, searched in growing boxes.
-  double lim = std::max(m_rmax, m_loc.grid().index().side() / 2);
+  // Outside every particle: the nearest particle or boundary, searched in growing boxes
+  // (a few), then by the R-tree.
+  const double lim0 = m_rmax > 0 ? 2 * m_rmax : m_loc.grid().index().side() / 2;
+  double lim = lim0;
   for (;;) {
+    if (lim > 64 * lim0) return far_eval(q, nearest);
     double best = lim;
     bool done = false;
     if (m_obs.n > 0)
@@ -156,6 +162,51 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
     }
     if (best < lim || lim >= m_loc.diameter()) return best;
     lim *= 4;
+  }
+}
+
+struct Clearance_field::Far_index {
+  using Point = boost::geometry::model::point<double, 2, boost::geometry::cs::cartesian>;
+  using Value = std::pair<Point, int>;
+  boost::geometry::index::rtree<Value, boost::geometry::index::rstar<16>> tree;
+};
+
+double Clearance_field::far_eval(Vec2 q, int& nearest) const {
+  std::shared_ptr<Far_index> far;
+  {
+    std::lock_guard<std::mutex> lock(m_far_mutex);
+    if (!m_far || m_far_n != m_obs.n) {
+      std::vector<Far_index::Value> v;
+      v.reserve(m_obs.n);
+      for (std::size_t i = 0; i < m_obs.n; ++i)
+        v.push_back({Far_index::Point(m_obs.centre[i].x, m_obs.centre[i].y), static_cast<int>(i)});
+      m_far = std::make_shared<Far_index>(Far_index{decltype(Far_index::tree)(v.begin(), v.end())});  // bulk load
+      m_far_n = m_obs.n;
+    }
+    far = m_far;
+  }
+  nearest = -1;
+  double best = m_loc.distance(q, HUGE_VAL);
+  namespace bgi = boost::geometry::index;
+  // The k nearest centres; if the k-th could still hold a nearer particle, 4k.
+  std::vector<Far_index::Value> near;
+  for (std::size_t k = 32;; k *= 4) {
+    near.clear();
+    far->tree.query(bgi::nearest(Far_index::Point(q.x, q.y), static_cast<unsigned>(std::min(k, m_obs.n))),
+                    std::back_inserter(near));
+    double farthest = 0;
+    for (const auto& v : near) {
+      const double dc = norm(q - m_obs.centre[v.second]);
+      farthest = std::max(farthest, dc);
+      if (dc - m_obs.radius[v.second] >= best) continue;
+      const double d = signed_polygon_distance(q, m_obs.poly(static_cast<std::size_t>(v.second)));
+      if (d < best || (d == best && v.second < nearest)) {
+        best = d;
+        nearest = v.second;
+      }
+    }
+    // Every centre not returned is at least `farthest` away.
+    if (near.size() >= m_obs.n || farthest - m_rmax >= best) return best;
   }
 }
 

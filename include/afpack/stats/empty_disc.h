@@ -9,6 +9,8 @@
 // the true largest radius.
 #pragma once
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <vector>
 
 #include "afpack/core/vec2.h"
@@ -50,10 +52,18 @@ class Clearance_field {
   std::size_t particles() const { return m_obs.n; }
 
  private:
+  // Far from every particle the grid's growing boxes would scan all occupied cells per
+  // step; an R-tree of the centres (Boost.Geometry, built on first need) finds the
+  // nearest ones in order instead.
+  double far_eval(Vec2 q, int& nearest) const;
+  struct Far_index;
   const Domain_locator& m_loc;
   Obstacles m_obs;
   Particle_grid m_grid;
   double m_rmax = 0;
+  mutable std::shared_ptr<Far_index> m_far;  // for m_far_n particles
+  mutable std::size_t m_far_n = 0;
+  mutable std::mutex m_far_mutex;
 };
 
 struct Empty_disc {
