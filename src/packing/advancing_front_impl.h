@@ -215,6 +215,16 @@ class Front_packer {
     return false;
   }
 
+  // Every segment of the loop through node k is closed (the front is about to die).
+  bool loop_dead(int k) const {
+    int j = k;
+    do {
+      if (!m_nodes[j].dead) return false;
+      j = m_nodes[j].next;
+    } while (j != k);
+    return true;
+  }
+
   // ---- initial fronts (front_start_impl.h) and the main loop (below) -------------------
   bool start_front();
   void start_open_front();
@@ -270,7 +280,6 @@ class Front_packer {
   double m_r_eb = 0;  // Eq. 17 inscribed radius about m_c0
   std::vector<Node> m_nodes;
   int m_front_size = 0, m_cursor = -1, m_consecutive_dead = 0;
-  std::vector<int> m_killed;  // segments closed by the current candidate
   int m_revivals = 0;         // small-front reopenings so far (bounded)
   bool m_particle_front = false;  // the front grows from particles (closed form, reseeds), not from walls
   long m_front_stride = 16;
@@ -409,26 +418,26 @@ Packing Front_packer<K>::run() {
         ++m_out.stats.dead_segments;
         m_cursor = e_node;
         ++m_consecutive_dead;
-        m_killed.push_back(dn);
-        // A candidate that fails on every segment of a small front would kill it (one
-        // large elongated particle among small ones at the start): it is redrawn before
-        // that, and the segments it closed are reopened for the next one, a bounded
-        // number of times per front.
-        const bool small = m_particle_front && m_front_size <= 2 * tol::candidate_max_failures;
-        if (++failures >= (small ? std::max(1, m_front_size - 1) : tol::candidate_max_failures)) {
+        if (++failures >= tol::candidate_max_failures) {
           m_src.next(cand);
           ++m_out.stats.resampled;
           failures = 0;
-          if (small && m_revivals < tol::small_front_revivals) {
-            ++m_revivals;
-            for (int k : m_killed)
-              if (m_nodes[k].alive && m_nodes[k].dead) {
-                m_nodes[k].dead = false;
-                schedule(k);
-              }
-            m_consecutive_dead = 0;
-          }
-          m_killed.clear();
+        } else if (m_particle_front && m_front_size <= 2 * tol::candidate_max_failures &&
+                   m_revivals < tol::small_front_revivals && loop_dead(e_node)) {
+          // A candidate that fails on every segment of a small front would kill it (one
+          // large elongated particle among small ones at the start): it is redrawn and the
+          // loop reopens for the next one, a bounded number of times per front.
+          m_src.next(cand);
+          ++m_out.stats.resampled;
+          failures = 0;
+          ++m_revivals;
+          int k = e_node;
+          do {
+            m_nodes[k].dead = false;
+            schedule(k);
+            k = m_nodes[k].next;
+          } while (k != e_node);
+          m_consecutive_dead = 0;
         }
       };
       const double size0 = cand.size;
@@ -492,7 +501,6 @@ Packing Front_packer<K>::run() {
         }
         m_consecutive_dead = 0;
         failures = 0;
-        m_killed.clear();
         record_front();
         m_src.next(cand);
         continue;

@@ -147,7 +147,6 @@ bool Front_packer<K>::reseed(Candidate& cand) {
       for (Node& nd : m_nodes) nd.alive = false;
       m_front_size = 0;
       m_heap = {};
-      m_killed.clear();
       m_revivals = 0;
       m_consecutive_dead = 0;
       m_layer_wall = -2;

@@ -29,8 +29,9 @@ constexpr int front_window = 64;
 /// A candidate that closes this many segments in a row is replaced by a fresh draw, so
 /// one unplaceable particle cannot close the whole front.
 constexpr int candidate_max_failures = 8;
-/// In a front of at most 2 * candidate_max_failures segments, a candidate is redrawn
-/// after failing on all but one segment, and the segments it closed reopen, at most this
+/// In a front of particles of at most 2 * candidate_max_failures segments, a candidate
+/// that has closed every segment (the front would die) is redrawn and the loop reopens,
+/// at most this
 /// many times per front: a few oversized draws cannot kill a young front.
 constexpr int small_front_revivals = 64;
 /// Completeness pass: searches for room (an empty disc of the smallest circumradius),

@@ -48,8 +48,6 @@ class Clearance_field {
   /// Lipschitz one only (the caller prunes such a cell anyway).
   double cell_bound(Vec2 q, double half, double stop_below, double& g, int& j) const;
   const Domain_locator& locator() const { return m_loc; }
-  double rmax() const { return m_rmax; }
-  std::size_t particles() const { return m_obs.n; }
 
  private:
   // Far from every particle the grid's growing boxes would scan all occupied cells per
