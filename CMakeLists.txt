@@ -34,6 +34,7 @@ add_library(afpack_core STATIC
   src/packing/particle_source.cpp src/packing/grid.cpp src/packing/inner_centre.cpp
   src/packing/particle_set.cpp src/packing/pack.cpp
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp
+  src/mesh/contacts.cpp src/mesh/weld.cpp src/mesh/topology.cpp src/mesh/mesh.cpp src/mesh/mesh_report.cpp
   src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/stats/empty_disc.cpp src/io/outputs.cpp)
 target_include_directories(afpack_core PUBLIC include PRIVATE src)
 target_link_libraries(afpack_core PUBLIC CGAL::CGAL Threads::Threads PRIVATE nlohmann_json::nlohmann_json)

@@ -1,0 +1,71 @@
+// The medium: particles and the voids between them as one conforming polygon mesh
+// (Torres et al. §3.3, §6). Contacts within a tolerance are welded into shared
+// topology, the voids are traced as faces, void faces with holes are cut by bridge
+// edges so that every cell is a simple polygon, and the spaces graph links the cells.
+// No CGAL here: the arrangement export lives in mesh/arrangement.h.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "afpack/domain/domain.h"
+#include "afpack/mesh/contacts.h"
+#include "afpack/mesh/spaces_graph.h"
+
+namespace afpack {
+
+struct Mesh_params {
+  /// Contact rule: gap <= weld_tolerance * (the smaller particle's circumradius).
+  double weld_tolerance = 1e-9;
+};
+
+/// Flat polygons (CCW), vertex lists back to back.
+struct Polygon_list {
+  std::vector<Vec2> verts;
+  std::vector<std::uint32_t> first{0};  ///< size count() + 1
+  std::size_t count() const { return first.size() - 1; }
+  Poly_view poly(std::size_t i) const {
+    return {verts.data() + first[i], static_cast<int>(first[i + 1] - first[i])};
+  }
+  void add(const Ring& r);  ///< appends r, counter-clockwise
+};
+
+struct Mesh_times {
+  double contacts_s = 0, weld_s = 0, topology_s = 0, voids_s = 0, graph_s = 0, total_s = 0;
+};
+
+struct Mesh {
+  enum Kind : std::uint8_t { particle = 0, void_cell = 1 };
+  std::vector<Vec2> points;                        ///< welded vertices (each an input vertex)
+  std::vector<std::uint32_t> cell_first{0}, cell_verts;  ///< cell rings (CCW, simple), CSR
+  std::vector<Kind> kind;                          ///< per cell
+  std::vector<double> area;                        ///< per cell
+  std::size_t particles = 0, voids = 0;            ///< cell k < particles is particle k, then void j
+  /// Welded boundary rings (domain on the left), CSR over points, with ring ids
+  /// (region, ring) as in Domain::segments().
+  std::vector<std::uint32_t> boundary_first{0}, boundary_verts;
+  std::vector<std::pair<int, int>> boundary_ring;
+  std::vector<Contact> contacts;                   ///< one per touching pair, sorted (i, j)
+  Spaces_graph graph;
+  long open_contacts = 0;   ///< contacts left unwelded (weld would overlap or degenerate)
+  long bridges = 0;         ///< cuts of void faces with holes (Torres's spaces are simple)
+  long rollbacks = 0;       ///< rounds that re-opened contacts after the exact check failed
+  double max_vertex_move = 0;  ///< largest distance a vertex moved when welded
+  double weld_tolerance = 0;   ///< relative, as given
+  double tolerance_floor = 0;  ///< absolute floor: 16 ulps of the largest coordinate
+  Mesh_times times;
+
+  std::size_t cells() const { return kind.size(); }
+  std::size_t cell_size(std::size_t c) const { return cell_first[c + 1] - cell_first[c]; }
+  const std::uint32_t* cell(std::size_t c) const { return cell_verts.data() + cell_first[c]; }
+};
+
+/// Meshes a packing of convex particles in a validated domain. The particles must not
+/// overlap (certify first). Throws Input_error when a contact cannot be welded into a
+/// valid mesh and cannot be left open either (it touches exactly), naming the pair.
+Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_params& params = {});
+
+/// Statistics of the mesh as the report's "mesh" object (JSON text).
+std::string mesh_report_json(const Mesh& m, const Domain& domain);
+
+}  // namespace afpack
