@@ -2,6 +2,7 @@
 // for verify, certified), 1 violations found, 2 bad input.
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -9,7 +10,9 @@
 
 #include "afpack/core/error.h"
 #include "afpack/core/shape.h"
+#include "afpack/io/mesh_exports.h"
 #include "afpack/io/outputs.h"
+#include "afpack/mesh/arrangement.h"
 #include "afpack/io/wkt.h"
 #include "afpack/scene/scene.h"
 #include "afpack/stats/boundary_gap.h"
@@ -26,9 +29,17 @@ const char* usage =
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
     "              [--method open|closed]\n"
-    "      Packs the scene and writes DIR/particles.wkt, particles.csv, domain.wkt, report.json and\n"
-    "      packing.svg atomically; prints the report. Exit 0, or 1 if the exact verifier finds a\n"
+    "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
+    "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
+    "      atomically; prints the report. Exit 0, or 1 if the exact verifier finds a\n"
     "      violation in the written packing, 2 on bad input.\n"
+    "  afpack mesh --domain D.wkt --particles P.wkt --out DIR [--weld-tolerance T]\n"
+    "              [--kernel filtered|exact]\n"
+    "      Verifies the packing file (exit 1 if it is not certified), then meshes particles and voids\n"
+    "      (contacts within T times the smaller particle's circumradius welded; default 1e-9) and writes\n"
+    "      DIR/arrangement.txt, mesh.vtu, mesh.off, mesh_veamy.txt, mesh_torres.txt, contacts.csv and\n"
+    "      report.json atomically. Example:\n"
+    "        afpack mesh --domain out/domain.wkt --particles out/particles.wkt --out out/mesh\n"
     "  afpack verify --domain D.wkt --particles P.wkt\n"
     "      Exact check of a packing file as written: all particles convex, inside the closed domain,\n"
     "      no overlapping interiors. Prints JSON; exit 0 if certified, 1 on violations, 2 on bad input.\n"
@@ -125,6 +136,37 @@ int cmd_bench_accuracy(int argc, char** argv) {
   return 0;
 }
 
+// The mesh stage: builds the mesh, adds the requested files to the stage and returns
+// the report's "mesh" object.
+nlohmann::ordered_json mesh_stage(const Domain& domain, const Polygon_list& particles, const Mesh_params& mp,
+                                  const std::function<bool(const std::string&)>& wants, Staged_output& stage) {
+  const Mesh m = build_mesh(domain, particles, mp);
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(mesh_report_json(m, domain));
+  if (wants("arrangement.txt")) {
+    std::string text;
+    const Arrangement_summary a = mesh_arrangement(m, false, &text);
+    j["arrangement"] = {{"vertices", a.vertices}, {"edges", a.edges}, {"faces", a.faces},
+                        {"particle_faces", a.particle_faces}, {"void_faces", a.void_faces},
+                        {"outside_faces", a.outside_faces}, {"build_s", a.build_s}, {"tag_s", a.tag_s}};
+    stage.add("arrangement.txt", text);
+  }
+  if (wants("mesh.vtu")) stage.add("mesh.vtu", mesh_vtu(m));
+  if (wants("mesh.off")) stage.add("mesh.off", mesh_off(m));
+  if (wants("mesh_veamy.txt")) {
+    long close = 0;
+    stage.add("mesh_veamy.txt", mesh_veamy(m, &close));
+    j["veamy_close_points"] = close;
+    if (close > 0)
+      std::cerr << "afpack: warning: mesh_veamy.txt: " << close
+                << " point pairs are closer than 1e-5, which Veamy merges silently (its mesh would be misread)\n";
+  }
+  if (wants("mesh_torres.txt")) stage.add("mesh_torres.txt", mesh_torres(m));
+  if (wants("contacts.csv")) stage.add("contacts.csv", contacts_csv(m));
+  if (m.open_contacts > 0)
+    std::cerr << "afpack: warning: mesh: " << m.open_contacts << " contacts could not be welded and stay open\n";
+  return j;
+}
+
 int cmd_pack(int argc, char** argv) {
   const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles", "--method"});
   if (a.pos.size() != 1) throw Input_error("pack: expected one scene file (see afpack --help)");
@@ -132,7 +174,7 @@ int cmd_pack(int argc, char** argv) {
   if (!out) throw Input_error("pack: --out DIR is required");
   Scene sc = load_scene(a.pos[0]);
   if (const auto* s = a.get("--seed")) sc.params.seed = static_cast<std::uint64_t>(parse_long(*s, "--seed", 0, 9007199254740991L));
-  if (const auto* k = a.get("--kernel")) sc.params.kernel = parse_kernel_mode(*k, "--kernel");
+  if (const auto* k = a.get("--kernel")) sc.params.kernel = sc.mesh.kernel = parse_kernel_mode(*k, "--kernel");
   if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
   if (const auto* m = a.get("--method")) {
     if (*m != "open" && *m != "closed") throw Input_error("--method: must be open or closed");
@@ -204,19 +246,65 @@ int cmd_pack(int argc, char** argv) {
   r["front_length"] = pk.front_length;  // [particles placed, front nodes] samples
   r["time_s"] = st.time_s;
   r["verify_time_s"] = vr.time_s;
-  const std::string report = r.dump(2) + "\n";
 
-  stage.add("particles.wkt", wkt);
-  stage.add("domain.wkt", dom_wkt);
-  stage.add("particles.csv", particles_csv(pk.particles, names));
-  const std::string svg = packing_svg(sc.domain, pk.particles);
-  if (!svg.empty()) stage.add("packing.svg", svg);
+  if (sc.wants("particles.wkt")) stage.add("particles.wkt", wkt);
+  if (sc.wants("domain.wkt")) stage.add("domain.wkt", dom_wkt);
+  if (sc.wants("particles.csv")) stage.add("particles.csv", particles_csv(pk.particles, names));
+  if (sc.wants("packing.svg")) {
+    const std::string svg = packing_svg(sc.domain, pk.particles);
+    if (!svg.empty()) stage.add("packing.svg", svg);
+  }
+  if (sc.wants_mesh()) {
+    if (!vr.certified()) throw Input_error(sc.path + ": the packing is not certified, so it is not meshed");
+    Polygon_list pl;
+    pl.verts = pk.particles.verts;
+    pl.first = pk.particles.first;
+    r["mesh"] = mesh_stage(sc.domain, pl, sc.mesh, [&](const std::string& f) { return sc.wants(f); }, stage);
+  }
+  const std::string report = r.dump(2) + "\n";
   stage.add("report.json", report);
   stage.commit();
   nlohmann::ordered_json shown = r;  // the front-length series stays in the file only
   shown.erase("front_length");
   std::cout << shown.dump(2) << "\n";
   return vr.certified() ? 0 : 1;
+}
+
+int cmd_mesh(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {"--domain", "--particles", "--out", "--weld-tolerance", "--kernel"});
+  const std::string *d = a.get("--domain"), *p = a.get("--particles"), *out = a.get("--out");
+  if (!d || !p || !out || !a.pos.empty())
+    throw Input_error("mesh: expected --domain D.wkt --particles P.wkt --out DIR (see afpack --help)");
+  Mesh_params mp;
+  if (const auto* t = a.get("--weld-tolerance")) {
+    char* e = nullptr;
+    mp.weld_tolerance = std::strtod(t->c_str(), &e);
+    if (t->empty() || *e || !(mp.weld_tolerance >= 0) || mp.weld_tolerance > 1e-2)
+      throw Input_error("--weld-tolerance: '" + *t + "' is not a number in [0, 0.01]");
+  }
+  if (const auto* k = a.get("--kernel")) mp.kernel = parse_kernel_mode(*k, "--kernel");
+  Staged_output stage(*out);
+  Domain dom = parse_wkt_domain(read_file(*d), *d);
+  dom.validate(*d);
+  const std::vector<Ring> rings = parse_wkt_particles(read_file(*p), *p);
+  const Verify_report vr = verify_packing(dom, rings);
+  if (!vr.certified()) {
+    std::cout << vr.to_json() << "\n";
+    std::cerr << "afpack: error: " << *p << ": the packing is not certified (see the violations above); not meshed\n";
+    return 1;
+  }
+  Polygon_list pl;
+  for (const Ring& r : rings) pl.add(r);
+  nlohmann::ordered_json r;
+  r["domain"] = *d;
+  r["particles_file"] = *p;
+  r["particles"] = rings.size();
+  r["verify"] = nlohmann::ordered_json::parse(vr.to_json());
+  r["mesh"] = mesh_stage(dom, pl, mp, [](const std::string&) { return true; }, stage);
+  stage.add("report.json", r.dump(2) + "\n");
+  stage.commit();
+  std::cout << r["mesh"].dump(2) << "\n";
+  return 0;
 }
 
 int cmd_verify(int argc, char** argv) {
@@ -244,6 +332,7 @@ int main(int argc, char** argv) {
     }
     if (!std::strcmp(argv[1], "pack")) return cmd_pack(argc, argv);
     if (!std::strcmp(argv[1], "verify")) return cmd_verify(argc, argv);
+    if (!std::strcmp(argv[1], "mesh")) return cmd_mesh(argc, argv);
     if (!std::strcmp(argv[1], "bench-accuracy")) return cmd_bench_accuracy(argc, argv);
     throw Input_error(std::string("unknown command '") + argv[1] + "' (see afpack --help)");
   } catch (const Input_error& e) {

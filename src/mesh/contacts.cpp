@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "afpack/packing/grid.h"
+#include "mesh_internal.h"
 
 namespace afpack {
 
@@ -28,8 +29,8 @@ P2 pt(Vec2 v) { return {v.x, v.y}; }
 int dot_sign(Vec2 p, Vec2 q, Vec2 r) {
   const double ax = p.x - q.x, ay = p.y - q.y, bx = r.x - q.x, by = r.y - q.y;
   const double d = ax * bx + ay * by, s = std::abs(ax * bx) + std::abs(ay * by);
-  if (d > eps * s) return 1;
-  if (d < -eps * s) return -1;
+  if (!mesh_detail::exact_only && d > eps * s) return 1;
+  if (!mesh_detail::exact_only && d < -eps * s) return -1;
   const CGAL::Angle a = CGAL::angle(pt(p), pt(q), pt(r));
   return a == CGAL::ACUTE ? 1 : (a == CGAL::OBTUSE ? -1 : 0);
 }
@@ -38,8 +39,8 @@ int dot_sign(Vec2 p, Vec2 q, Vec2 r) {
 bool near_vertex(Vec2 p, Vec2 q, double T, double& d2) {
   const double dx = p.x - q.x, dy = p.y - q.y;
   d2 = dx * dx + dy * dy;
-  if (d2 > T * (1 + eps)) return false;
-  if (d2 < T * (1 - eps)) return true;
+  if (!mesh_detail::exact_only && d2 > T * (1 + eps)) return false;
+  if (!mesh_detail::exact_only && d2 < T * (1 - eps)) return true;
   return CGAL::compare_squared_distance(pt(p), pt(q), T) != CGAL::LARGER;
 }
 
@@ -51,8 +52,8 @@ bool near_edge(Vec2 p, Vec2 a, Vec2 b, double T, double& d2) {
   const double L2 = ux * ux + uy * uy;
   d2 = c * c / L2;
   const double lo = std::max(0.0, std::abs(c) - err), hi = std::abs(c) + err;
-  if (lo * lo > T * L2 * (1 + eps)) return false;
-  if (hi * hi < T * L2 * (1 - eps)) return true;
+  if (!mesh_detail::exact_only && lo * lo > T * L2 * (1 + eps)) return false;
+  if (!mesh_detail::exact_only && hi * hi < T * L2 * (1 - eps)) return true;
   // Exact: cross^2 <= T * |b - a|^2 in rationals (rare: only near the threshold).
   using Q = CGAL::Exact_rational;
   const Q Ux = Q(b.x) - Q(a.x), Uy = Q(b.y) - Q(a.y), Vx = Q(p.x) - Q(a.x), Vy = Q(p.y) - Q(a.y);

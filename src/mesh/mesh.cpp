@@ -99,6 +99,10 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   const auto t0 = std::chrono::steady_clock::now();
   if (!(params.weld_tolerance >= 0) || !std::isfinite(params.weld_tolerance))
     throw Input_error("mesh.weld_tolerance: must be a finite number >= 0");
+  struct Exact_guard {
+    explicit Exact_guard(bool on) { exact_only = on; }
+    ~Exact_guard() { exact_only = false; }
+  } guard(params.kernel == Kernel_mode::exact);
   Mesh m;
   m.weld_tolerance = params.weld_tolerance;
   // Rings: boundary first (domain on the left), then the particles.
@@ -252,34 +256,68 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   }
   m.graph.build(std::move(rec));
 
-  // 7. Contacts: one per touching pair, classified from the welded topology.
+  // 7. Contacts: one per touching pair of particles, and one per particle and
+  // boundary segment (a particle in a corner has two), classified from the topology.
+  // Key: (a, b) with a = the other particle's ring, or -1 - (segment start vertex).
   struct Pair_info {
-    double gap = std::numeric_limits<double>::infinity();
-    bool welded = false, vv_used = false, any_ve = false;
-    std::uint32_t vertex = 0;  // a contact vertex (input id)
-    int edge_ring = 0;         // ring of the edge (vertex-edge)
-    std::uint32_t edge = 0;
-    bool have_edge = false;
+    std::int64_t a, b;
+    double gap;
+    bool used, vv;
+    std::uint32_t vertex;  // the feature's vertex (input id)
+    std::uint32_t edge;    // vertex-edge: the edge's start; else max
+    int edge_ring;
   };
-  std::map<std::pair<int, int>, Pair_info> pairs;
+  std::vector<Pair_info> info;
+  info.reserve(feat.size());
   for (std::size_t k = 0; k < feat.size(); ++k) {
     const Contact_feature& f = feat[k];
-    const int a = std::min(f.ring_v, f.ring_w), b = std::max(f.ring_v, f.ring_w);
-    if (b < nb) continue;  // two boundary rings sharing a vertex
-    Pair_info& p = pairs[{a, b}];
-    if (f.dist < p.gap) p.gap = f.dist, p.vertex = f.v;
-    p.welded = p.welded || w.used[k];
-    if (f.vertex_vertex) p.vv_used = p.vv_used || w.used[k];
-    else if (!p.have_edge) p.have_edge = true, p.edge_ring = f.ring_w, p.edge = f.w, p.any_ve = true;
+    if (f.ring_v < nb && f.ring_w < nb) continue;  // two boundary rings sharing a vertex
+    std::int64_t a, b;
+    if (f.ring_v < nb || f.ring_w < nb) {
+      const std::uint32_t bvert = f.ring_v < nb ? f.v : f.w;  // a boundary vertex starts its segment
+      a = -1 - static_cast<std::int64_t>(bvert);
+      b = f.ring_v < nb ? f.ring_w : f.ring_v;
+    } else {
+      a = std::min(f.ring_v, f.ring_w), b = std::max(f.ring_v, f.ring_w);
+    }
+    info.push_back({a, b, f.dist, w.used[k] != 0, f.vertex_vertex, f.v,
+                    f.vertex_vertex ? std::numeric_limits<std::uint32_t>::max() : f.w, f.ring_w});
   }
-  // Shared edges per pair from the topology.
-  std::map<std::pair<int, int>, std::vector<std::uint32_t>> shared;
-  for (std::uint32_t e = 0; e < topo.eu.size(); ++e) {
-    const int a = topo.owner[2 * e], b = topo.owner[2 * e + 1];
-    auto ring_of_owner = [&](int o) { return o >= nb ? o : (o <= -2 ? -2 - o : -1); };
-    const int ra = ring_of_owner(a), rb = ring_of_owner(b);
-    if (ra < 0 || rb < 0 || (ra < nb && rb < nb)) continue;
-    shared[{std::min(ra, rb), std::max(ra, rb)}].push_back(e);
+  std::sort(info.begin(), info.end(), [](const Pair_info& x, const Pair_info& y) {
+    return std::tie(x.a, x.b, x.gap, x.vertex) < std::tie(y.a, y.b, y.gap, y.vertex);
+  });
+  // Shared edges: (a, b, edge) with the same keys.
+  struct Shared {
+    std::int64_t a, b;
+    std::uint32_t e;
+  };
+  std::vector<Shared> shared;
+  {
+    // Welded boundary sub-edges -> their segment (the original start vertex).
+    std::vector<std::pair<std::uint64_t, std::uint32_t>> seg_of;
+    for (int r = 0; r < nb; ++r) {
+      const std::uint32_t b0 = w.first[r], n = w.first[r + 1] - b0;
+      for (std::uint32_t i = 0; i < n; ++i) {
+        const std::uint32_t u = topo.point_of[w.verts[b0 + i]], v = topo.point_of[w.verts[b0 + (i + 1) % n]];
+        seg_of.push_back({(static_cast<std::uint64_t>(std::min(u, v)) << 32) | std::max(u, v), w.origin_edge[b0 + i]});
+      }
+    }
+    std::sort(seg_of.begin(), seg_of.end());
+    for (std::uint32_t e = 0; e < topo.eu.size(); ++e) {
+      const int oa = topo.owner[2 * e], ob = topo.owner[2 * e + 1];
+      const bool pa = oa >= nb, pb = ob >= nb;
+      if (pa && pb) {
+        shared.push_back({std::min(oa, ob), std::max(oa, ob), e});
+      } else if ((pa && ob <= -2) || (pb && oa <= -2)) {
+        const std::uint64_t key = (static_cast<std::uint64_t>(topo.eu[e]) << 32) | topo.ev[e];
+        const auto it = std::lower_bound(seg_of.begin(), seg_of.end(), std::make_pair(key, std::uint32_t(0)));
+        if (it != seg_of.end() && it->first == key)
+          shared.push_back({-1 - static_cast<std::int64_t>(it->second), pa ? oa : ob, e});
+      }
+    }
+    std::sort(shared.begin(), shared.end(), [](const Shared& x, const Shared& y) {
+      return std::tie(x.a, x.b, x.e) < std::tie(y.a, y.b, y.e);
+    });
   }
   auto centroid = [&](int r) {
     Vec2 c;
@@ -290,46 +328,62 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
     const double l = norm(v);
     return l > 0 ? (1.0 / l) * v : Vec2{0, 0};
   };
-  for (const auto& [key, p] : pairs) {
+  std::size_t sh = 0;
+  for (std::size_t i = 0; i < info.size();) {
+    std::size_t j = i;
+    bool used = false, vv_used = false, any_ve = false;
+    std::size_t ve = i;
+    while (j < info.size() && info[j].a == info[i].a && info[j].b == info[i].b) {
+      used = used || info[j].used;
+      if (info[j].vv) vv_used = vv_used || info[j].used;
+      else if (!any_ve) any_ve = true, ve = j;
+      ++j;
+    }
+    const Pair_info& p = info[i];  // smallest gap first
+    const bool boundary = p.a < 0;
+    const int ri = static_cast<int>(p.b), rj = boundary ? -1 : static_cast<int>(p.a);
     Contact c;
-    const bool boundary = key.first < nb;
-    const int ri = boundary ? key.second : key.first, rj = boundary ? key.first : key.second;
-    c.i = ri - nb, c.j = boundary ? -1 : rj - nb;
-    c.gap = p.gap, c.welded = p.welded;
-    const auto s = shared.find(key);
-    if (s != shared.end()) {
+    // i < j for particle pairs: a < b, so the particle with the lower ring is i.
+    const int ci = boundary ? ri : rj, cj = boundary ? -1 : ri;
+    c.i = ci - nb, c.j = boundary ? -1 : cj - nb;
+    c.gap = p.gap, c.welded = used;
+    while (sh < shared.size() && std::tie(shared[sh].a, shared[sh].b) < std::tie(p.a, p.b)) ++sh;
+    std::size_t se = sh;
+    while (se < shared.size() && shared[se].a == p.a && shared[se].b == p.b) ++se;
+    const Vec2 from = centroid(ci);
+    if (se > sh) {
       c.type = Contact_type::edge_edge;
       // The shared piece: the extreme points of the shared edges along the first one.
-      const Vec2 a0 = topo.points[topo.eu[s->second[0]]], d = topo.points[topo.ev[s->second[0]]] - a0;
+      const std::uint32_t e0 = shared[sh].e;
+      const Vec2 a0 = topo.points[topo.eu[e0]], d = topo.points[topo.ev[e0]] - a0;
       double lo = 0, hi = 0;
       c.a = c.b = a0;
-      for (std::uint32_t e : s->second)
-        for (std::uint32_t q : {topo.eu[e], topo.ev[e]}) {
+      for (std::size_t k = sh; k < se; ++k)
+        for (std::uint32_t q : {topo.eu[shared[k].e], topo.ev[shared[k].e]}) {
           const double u = dot(topo.points[q] - a0, d);
           if (u < lo) lo = u, c.a = topo.points[q];
           if (u > hi) hi = u, c.b = topo.points[q];
         }
       const Vec2 dir = unit(c.b - c.a);
-      Vec2 n{dir.y, -dir.x};
-      if (dot(n, (boundary ? c.a : centroid(rj)) - centroid(ri)) < 0) n = -n;
-      if (boundary && dot(n, c.a - centroid(ri)) < 0) n = -n;
-      c.normal = n;
+      c.normal = Vec2{dir.y, -dir.x};
+      if (dot(c.normal, (boundary ? 0.5 * (c.a + c.b) : centroid(cj)) - from) < 0) c.normal = -c.normal;
     } else {
-      c.type = (p.vv_used || !p.any_ve) ? Contact_type::vertex_vertex : Contact_type::vertex_edge;
-      c.a = c.b = t.pos[w.rep[p.vertex]];
+      c.type = (vv_used || !any_ve) ? Contact_type::vertex_vertex : Contact_type::vertex_edge;
+      const Pair_info& q = c.type == Contact_type::vertex_edge ? info[ve] : p;
+      c.a = c.b = t.pos[w.rep[q.vertex]];
       if (c.type == Contact_type::vertex_edge) {
-        const Vec2 e0 = t.pos[p.edge], e1 = t.pos[t.next(p.edge)];
-        const Vec2 dir = unit(e1 - e0);
-        Vec2 n{dir.y, -dir.x};  // outward of the edge's ring (boundary: out of the domain)
-        if (p.edge_ring == rj) n = -n;
-        if (boundary) n = Vec2{dir.y, -dir.x};
-        c.normal = n;
+        const Vec2 dir = unit(t.pos[t.next(q.edge)] - t.pos[q.edge]);
+        // Right normal: out of a particle (CCW) or out of the domain (boundary ring).
+        c.normal = Vec2{dir.y, -dir.x};
+        if (!boundary && q.edge_ring == cj) c.normal = -c.normal;
       } else {
-        c.normal = unit((boundary ? c.a : centroid(rj)) - centroid(ri));
+        c.normal = unit((boundary ? c.a : centroid(cj)) - from);
       }
     }
+    sh = se;
     if (!c.welded) ++m.open_contacts;
     m.contacts.push_back(c);
+    i = j;
   }
   std::sort(m.contacts.begin(), m.contacts.end(), [](const Contact& a, const Contact& b) {
     const int aj = a.j < 0 ? std::numeric_limits<int>::max() : a.j, bj = b.j < 0 ? std::numeric_limits<int>::max() : b.j;

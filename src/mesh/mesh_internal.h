@@ -8,10 +8,15 @@
 
 namespace afpack::mesh_detail {
 
+/// Set for the duration of build_mesh when Mesh_params::kernel is exact: every
+/// predicate skips its double filter (the cross-check of the filters).
+extern thread_local bool exact_only;
+
 // ---- weld ---------------------------------------------------------------------------
 struct Welded {
   std::vector<std::uint32_t> rep;          ///< per input vertex: the vertex it is welded to
   std::vector<std::uint32_t> first, verts; ///< welded rings as input-vertex ids (reps), CSR
+  std::vector<std::uint32_t> origin_edge;  ///< per welded entry: the input edge (start vertex) it lies on
   std::vector<char> modified;              ///< per ring: changed by a weld
   std::vector<char> used;                  ///< per feature: welded
   std::vector<char> bad;                   ///< per ring: the weld made it degenerate

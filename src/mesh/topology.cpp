@@ -14,6 +14,8 @@
 
 namespace afpack::mesh_detail {
 
+thread_local bool exact_only = false;
+
 namespace {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -23,8 +25,8 @@ P2 pt(Vec2 v) { return {v.x, v.y}; }
 int orient(Vec2 a, Vec2 b, Vec2 c) {
   const double l = (b.x - a.x) * (c.y - a.y), r = (b.y - a.y) * (c.x - a.x);
   const double d = l - r, e = 1e-15 * (std::abs(l) + std::abs(r));
-  if (d > e) return 1;
-  if (d < -e) return -1;
+  if (!exact_only && d > e) return 1;
+  if (!exact_only && d < -e) return -1;
   return static_cast<int>(CGAL::orientation(pt(a), pt(b), pt(c)));
 }
 
@@ -51,7 +53,7 @@ int cycle_orientation(const std::vector<Vec2>& pts, const std::uint32_t* ids, st
     m += std::abs(c);
   }
   area = 0.5 * s;
-  if (std::abs(s) > 1e-13 * m * static_cast<double>(n)) return s > 0 ? 1 : -1;
+  if (!exact_only && std::abs(s) > 1e-13 * m * static_cast<double>(n)) return s > 0 ? 1 : -1;
   CGAL::Exact_rational e(0);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 a = pts[ids[i]], b = pts[ids[(i + 1) % n]];

@@ -127,12 +127,13 @@ Welded weld(const Ring_table& t, const std::vector<Contact_feature>& f, const st
     w.first[r] = static_cast<std::uint32_t>(w.verts.size());
     for (std::uint32_t v = t.first[r]; v < t.first[r + 1]; ++v) {
       w.verts.push_back(w.rep[v]);
+      w.origin_edge.push_back(v);
       for (; k < ins.size() && ins[k].edge == v; ++k)
-        if (ins[k].p != w.verts.back()) w.verts.push_back(ins[k].p);
+        if (ins[k].p != w.verts.back()) w.verts.push_back(ins[k].p), w.origin_edge.push_back(v);
     }
     // A ring that visits a point twice, or has fewer than 3, is degenerate.
     std::vector<std::uint32_t> ring(w.verts.begin() + w.first[r], w.verts.end());
-    if (ring.size() > 1 && ring.front() == ring.back()) w.verts.pop_back(), ring.pop_back();
+    if (ring.size() > 1 && ring.front() == ring.back()) w.verts.pop_back(), w.origin_edge.pop_back(), ring.pop_back();
     std::sort(ring.begin(), ring.end());
     if (ring.size() < 3 || std::adjacent_find(ring.begin(), ring.end()) != ring.end()) w.bad[r] = 1;
   }

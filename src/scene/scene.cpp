@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <algorithm>
 #include <set>
 #include <sstream>
 
@@ -315,7 +316,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   Scene sc;
   sc.path = source;
   Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
-                             "gravity", "lifting_fix", "open_order", "note"});
+                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");
@@ -398,7 +399,56 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     const double hi = p.lambda_u > 0 ? p.lambda_u : p.particles.size.max;
     if (lo > hi) throw Input_error(source + ": boundary: lambda_l must not exceed lambda_u");
   }
+  sc.outputs = {"particles.wkt", "particles.csv", "domain.wkt", "packing.svg"};
+  if (o.has("outputs")) {
+    const json& js = o.raw("outputs");
+    if (!js.is_array()) o.fail("outputs: must be a list of file names");
+    sc.outputs.clear();
+    for (std::size_t i = 0; i < js.size(); ++i) {
+      const std::string f = "outputs[" + std::to_string(i) + "]";
+      if (!js[i].is_string()) throw Input_error(source + ": " + f + ": must be a string");
+      const std::string name = js[i].get<std::string>();
+      if (name == "report.json") continue;  // always written
+      if (std::find(output_names().begin(), output_names().end(), name) == output_names().end()) {
+        std::string all;
+        for (const auto& n : output_names()) all += (all.empty() ? "" : ", ") + n;
+        throw Input_error(source + ": " + f + ": unknown output '" + name + "' (one of: " + all + ", report.json)");
+      }
+      sc.outputs.push_back(name);
+    }
+  }
+  sc.mesh.kernel = p.kernel;
+  if (o.has("mesh")) {
+    Obj mo = o.sub("mesh", {"weld_tolerance"});
+    sc.mesh.weld_tolerance = mo.num("weld_tolerance", sc.mesh.weld_tolerance);
+    if (!(sc.mesh.weld_tolerance >= 0) || sc.mesh.weld_tolerance > 1e-2)
+      throw Input_error(source + ": mesh.weld_tolerance: must be in [0, 0.01] (relative to the particle size)");
+  }
   return sc;
+}
+
+const std::vector<std::string>& output_names() {
+  static const std::vector<std::string> v = {"particles.wkt", "particles.csv", "domain.wkt",   "packing.svg",
+                                             "mesh",          "arrangement.txt", "mesh.vtu",   "mesh.off",
+                                             "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv"};
+  return v;
+}
+const std::vector<std::string>& mesh_output_names() {
+  static const std::vector<std::string> v = {"arrangement.txt", "mesh.vtu", "mesh.off", "mesh_veamy.txt",
+                                             "mesh_torres.txt", "contacts.csv"};
+  return v;
+}
+bool Scene::wants(const std::string& file) const {
+  for (const auto& o : outputs)
+    if (o == file) return true;
+  if (file != "mesh" && std::find(mesh_output_names().begin(), mesh_output_names().end(), file) != mesh_output_names().end())
+    return wants("mesh");
+  return false;
+}
+bool Scene::wants_mesh() const {
+  for (const auto& f : mesh_output_names())
+    if (wants(f)) return true;
+  return false;
 }
 
 Scene load_scene(const std::string& path) {

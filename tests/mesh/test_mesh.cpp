@@ -74,15 +74,23 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
     for (int i = 0; i < ps.poly(k).n; ++i) perim += norm(ps.poly(k)[(i + 1) % ps.poly(k).n] - ps.poly(k)[i]);
   EXPECT_NEAR(CGAL::to_double(cells) / CGAL::to_double(domain), 1.0,
               std::max(1e-12, m.tolerance_floor * perim / d.area()));
-  // Each particle is one cell with the particle's area; its vertices are its own plus
-  // contact vertices within the tolerance of one of its edges.
+  // Each particle is one cell with the particle's area (to 1e-12, or to what closing
+  // its contact gaps may add: the largest welded gap times its perimeter); its vertices
+  // are its own plus contact vertices within the tolerance of one of its edges.
+  std::vector<double> max_gap(ps.count(), 0);
+  for (const Contact& c : m.contacts)
+    if (c.welded) {
+      max_gap[c.i] = std::max(max_gap[c.i], c.gap);
+      if (c.j >= 0) max_gap[c.j] = std::max(max_gap[c.j], c.gap);
+    }
   for (std::size_t k = 0; k < ps.count(); ++k) {
     const Poly_view p = ps.poly(k);
     double pa = 0;
     for (int i = 1; i + 1 < p.n; ++i) pa += cross(p[i] - p[0], p[i + 1] - p[0]);
     double pp = 0;
     for (int i = 0; i < p.n; ++i) pp += norm(p[(i + 1) % p.n] - p[i]);
-    EXPECT_NEAR(m.area[k] / (0.5 * pa), 1.0, std::max(1e-12, m.tolerance_floor * pp / (0.5 * pa))) << "particle " << k;
+    EXPECT_NEAR(m.area[k] / (0.5 * pa), 1.0, std::max({1e-12, m.tolerance_floor * pp / (0.5 * pa), max_gap[k] * pp / (0.5 * pa)}))
+        << "particle " << k;
     Vec2 c;
     for (int i = 0; i < p.n; ++i) c = c + p[i];
     c = (1.0 / p.n) * c;
@@ -178,5 +186,181 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MeshScenes,
                            s = s.substr(0, s.find('.'));
                            return s + "_" + i.param.method;
                          });
+
+}  // namespace
+
+namespace {
+
+std::size_t count_type(const Mesh& m, Contact_type t, bool boundary) {
+  std::size_t n = 0;
+  for (const Contact& c : m.contacts) n += c.type == t && (c.j < 0) == boundary;
+  return n;
+}
+
+// Known answer: unit squares tiling [0, 10]^2 exactly. No void; 180 shared edges
+// between squares, 162 diagonal neighbours touching at a corner (vertex-vertex), 40
+// wall contacts (a corner square touches two walls).
+TEST(MeshKnown, SquareLatticeHasNoVoids) {
+  const Domain d = box_domain(0, 0, 10, 10);
+  Polygon_list ps;
+  for (int y = 0; y < 10; ++y)
+    for (int x = 0; x < 10; ++x) ps.add(box(x, y, x + 1, y + 1));
+  const Mesh m = build_mesh(d, ps);
+  check_mesh(m, d, ps, 1e-9, "lattice");
+  EXPECT_EQ(m.voids, 0u);
+  EXPECT_EQ(count_type(m, Contact_type::edge_edge, false), 180u);
+  EXPECT_EQ(count_type(m, Contact_type::edge_edge, true), 40u);
+  EXPECT_EQ(count_type(m, Contact_type::vertex_vertex, false), 162u);
+  EXPECT_EQ(m.contacts.size(), 382u);
+  EXPECT_EQ(m.open_contacts, 0);
+  // Edge-edge contacts carry the shared segment and its normal.
+  for (const Contact& c : m.contacts) {
+    if (c.type != Contact_type::edge_edge) continue;
+    EXPECT_DOUBLE_EQ(norm(c.b - c.a), 1.0);
+    EXPECT_NEAR(std::abs(dot(c.normal, c.b - c.a)), 0.0, 1e-15);
+  }
+}
+
+// Known answer: the honeycomb in the hexagonal domain. Between lattice cells there is
+// no void: every void touches the boundary or a boundary-fitted (off-lattice)
+// particle; the shared edges between lattice cells are exactly the lattice neighbours
+// (centres sqrt(3) apart).
+TEST(MeshKnown, HoneycombVoidsOnlyAtTheBoundary) {
+  Scene sc = load_scene(std::string(AFPACK_SOURCE_DIR) + "/data/hard/honeycomb_hexagon.json");
+  const Packing pk = pack(sc.domain, sc.params);
+  const Polygon_list ps = to_list(pk.particles);
+  const Mesh m = build_mesh(sc.domain, ps);
+  check_mesh(m, sc.domain, ps, 1e-9, "honeycomb");
+  // Lattice cells: unit size, centre on the pointy-top lattice through the origin.
+  std::vector<char> lattice(ps.count(), 0);
+  for (std::size_t i = 0; i < ps.count(); ++i) {
+    const Vec2 c = pk.particles.center[i];
+    const double r = c.y / 1.5, q = c.x / std::sqrt(3.0) - 0.5 * std::round(r);
+    lattice[i] = std::abs(pk.particles.size[i] - 1) < 1e-12 && std::abs(r - std::round(r)) < 1e-6 &&
+                 std::abs(q - std::round(q)) < 1e-6;
+  }
+  std::size_t neighbours = 0, lattice_edges = 0, n_lattice = 0;
+  for (std::size_t i = 0; i < ps.count(); ++i) {
+    n_lattice += lattice[i];
+    for (std::size_t j = i + 1; j < ps.count(); ++j)
+      neighbours += lattice[i] && lattice[j] &&
+                    std::abs(norm(pk.particles.center[i] - pk.particles.center[j]) - std::sqrt(3.0)) < 1e-6;
+  }
+  EXPECT_GE(n_lattice, 100u);
+  for (const Contact& c : m.contacts)
+    lattice_edges += c.j >= 0 && lattice[c.i] && lattice[c.j] && c.type == Contact_type::edge_edge;
+  EXPECT_EQ(lattice_edges, neighbours);
+  EXPECT_GT(m.voids, 0u);
+  for (std::size_t j = 0; j < m.voids; ++j) {
+    bool off_lattice = false;
+    const int node = m.graph.void_node(j);
+    for (std::uint32_t k = m.graph.first[node]; k < m.graph.first[node + 1]; ++k) {
+      const auto& l = m.graph.links[m.graph.adjacent[k]];
+      const int other = l.a == node ? l.b : l.a;
+      off_lattice = off_lattice || m.graph.kind(other) != Spaces_graph::particle || !lattice[other];
+    }
+    EXPECT_TRUE(off_lattice) << "void " << j << " lies between lattice cells";
+  }
+}
+
+// Known answer by hand, in [0, 3]^2: A = [0,1]^2 in the corner, B = A shifted by 1 + g
+// along x, C on top of A (touching exactly), D floating at [1.5, 2.5]^2. The void is
+// one face (area 9 - 4 = 5) with D as a hole, so it is cut by two bridges into two
+// simple cells. With g = 1e-3 A and B do not touch; with g = 1e-13 they are welded
+// (edge-edge) and B's top-left corner touches C's bottom-right one (vertex-vertex).
+TEST(MeshKnown, FourSquaresByHand) {
+  const Domain d = box_domain(0, 0, 3, 3);
+  for (double g : {1e-3, 1e-13}) {
+    SCOPED_TRACE(g);
+    Polygon_list ps;
+    ps.add(box(0, 0, 1, 1));
+    ps.add(box(1 + g, 0, 2 + g, 1));
+    ps.add(box(0, 1, 1, 2));
+    ps.add(box(1.5, 1.5, 2.5, 2.5));
+    const Mesh m = build_mesh(d, ps);
+    check_mesh(m, d, ps, 1e-9, "four squares");
+    EXPECT_EQ(m.voids, 2u);
+    EXPECT_EQ(m.bridges, 2);
+    double va = 0;
+    for (std::size_t c = m.particles; c < m.cells(); ++c) va += m.area[c];
+    EXPECT_NEAR(va, 5.0, 1e-12);
+    std::map<std::pair<int, int>, int> got;
+    for (const Contact& c : m.contacts) ++got[{c.i, c.j}];
+    std::map<std::pair<int, int>, int> want = {{{0, 2}, 1}, {{0, -1}, 2}, {{1, -1}, 1}, {{2, -1}, 1}};
+    if (g < 1e-9) want[{0, 1}] = want[{1, 2}] = 1;  // B's corner is then 1e-13 from C's
+    EXPECT_EQ(got, want);
+    for (const Contact& c : m.contacts)
+      if ((c.j >= 0 || c.i != 1) && !(c.i == 1 && c.j == 2)) {
+        EXPECT_EQ(c.type, Contact_type::edge_edge) << c.i << "-" << c.j;
+      }
+    // Rattlers: fewer than two contacts (D always; B has the floor only when apart).
+    std::vector<int> z(4, 0);
+    for (const Contact& c : m.contacts) z[c.i]++, z[c.j < 0 ? c.i : c.j] += c.j >= 0;
+    EXPECT_EQ(z[3], 0);
+    EXPECT_EQ(z[1], g < 1e-9 ? 3 : 1);
+  }
+}
+
+// Filtered (double filters, exact fallback) and exact-only predicates give the same
+// mesh on the same packing, and the contact features agree with a brute-force
+// rational oracle.
+TEST(MeshKernels, FilteredAndExactGiveTheSameMesh) {
+  for (const char* f : {"paper/eb_circle.json", "hard/far_offset.json", "hard/collinear_vertices.json", "hard/tiny_edge.json"}) {
+    SCOPED_TRACE(f);
+    Scene sc = load_scene(std::string(AFPACK_SOURCE_DIR) + "/data/" + f);
+    sc.params.max_particles = 1500;
+    const Polygon_list ps = packed(sc);
+    Mesh_params mp;
+    const Mesh a = build_mesh(sc.domain, ps, mp);
+    mp.kernel = Kernel_mode::exact;
+    const Mesh b = build_mesh(sc.domain, ps, mp);
+    ASSERT_EQ(a.cells(), b.cells());
+    EXPECT_EQ(a.cell_verts, b.cell_verts);
+    ASSERT_EQ(a.points.size(), b.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) EXPECT_TRUE(a.points[i] == b.points[i]);
+    ASSERT_EQ(a.contacts.size(), b.contacts.size());
+    for (std::size_t i = 0; i < a.contacts.size(); ++i) {
+      EXPECT_EQ(a.contacts[i].i, b.contacts[i].i);
+      EXPECT_EQ(a.contacts[i].j, b.contacts[i].j);
+      EXPECT_EQ(a.contacts[i].type, b.contacts[i].type);
+    }
+    // Oracle: particle pairs with an exact vertex-to-polygon distance <= tau.
+    std::set<std::pair<int, int>> oracle, got;
+    for (const Contact& c : a.contacts)
+      if (c.j >= 0) got.insert({c.i, c.j});
+    auto tau_of = [&](std::size_t k) {
+      const Poly_view p = ps.poly(k);
+      Vec2 c;
+      for (int i = 0; i < p.n; ++i) c = c + p[i];
+      c = (1.0 / p.n) * c;
+      double r = 0;
+      for (int i = 0; i < p.n; ++i) r = std::max(r, norm(p[i] - c));
+      return std::max(1e-9 * r, a.tolerance_floor);
+    };
+    auto near = [&](Vec2 v, Vec2 s0, Vec2 s1, double T) {  // exact squared distance to the segment <= T
+      const Q ux = Q(s1.x) - Q(s0.x), uy = Q(s1.y) - Q(s0.y), vx = Q(v.x) - Q(s0.x), vy = Q(v.y) - Q(s0.y);
+      const Q L2 = ux * ux + uy * uy, t = ux * vx + uy * vy;
+      if (t <= 0) return vx * vx + vy * vy <= Q(T);
+      if (t >= L2) {
+        const Q wx = Q(v.x) - Q(s1.x), wy = Q(v.y) - Q(s1.y);
+        return wx * wx + wy * wy <= Q(T);
+      }
+      const Q c = ux * vy - uy * vx;
+      return c * c <= Q(T) * L2;
+    };
+    for (std::size_t i = 0; i < ps.count(); ++i)
+      for (std::size_t j = i + 1; j < ps.count(); ++j) {
+        const Poly_view p = ps.poly(i), q = ps.poly(j);
+        if (norm(p[0] - q[0]) > 10) continue;
+        const double tau = std::min(tau_of(i), tau_of(j)), T = tau * tau;
+        bool hit = false;
+        for (int u = 0; u < p.n && !hit; ++u)
+          for (int v = 0; v < q.n && !hit; ++v)
+            hit = near(p[u], q[v], q[(v + 1) % q.n], T) || near(q[v], p[u], p[(u + 1) % p.n], T);
+        if (hit) oracle.insert({static_cast<int>(i), static_cast<int>(j)});
+      }
+    EXPECT_EQ(got, oracle);
+  }
+}
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "afpack/domain/domain.h"
+#include "afpack/geometry/kernel_mode.h"
 #include "afpack/mesh/contacts.h"
 #include "afpack/mesh/spaces_graph.h"
 
@@ -17,6 +18,10 @@ namespace afpack {
 struct Mesh_params {
   /// Contact rule: gap <= weld_tolerance * (the smaller particle's circumradius).
   double weld_tolerance = 1e-9;
+  /// filtered: double filters with exact fallback; exact: exact predicates only (the
+  /// filters' cross-check; same mesh, slower). fast is treated as filtered: a mesh is
+  /// always decided exactly.
+  Kernel_mode kernel = Kernel_mode::filtered;
 };
 
 /// Flat polygons (CCW), vertex lists back to back.

@@ -5,6 +5,9 @@
 #include <string>
 
 #include "afpack/domain/domain.h"
+#include <vector>
+
+#include "afpack/mesh/mesh.h"
 #include "afpack/packing/packing.h"
 
 namespace afpack {
@@ -13,7 +16,17 @@ struct Scene {
   std::string path;  ///< the scene file, for messages and relative paths
   Domain domain;     ///< validated
   Pack_params params;
+  Mesh_params mesh;                  ///< "mesh": {"weld_tolerance": t}
+  /// "outputs": the files to write besides report.json; "mesh" stands for every mesh
+  /// file. Default: particles.wkt, particles.csv, domain.wkt, packing.svg.
+  std::vector<std::string> outputs;
+  bool wants(const std::string& file) const;
+  bool wants_mesh() const;  ///< any mesh file: the mesh stage must run
 };
+
+/// Every name "outputs" accepts, in writing order.
+const std::vector<std::string>& output_names();
+const std::vector<std::string>& mesh_output_names();
 
 /// Reads and validates `path`. Throws Input_error.
 Scene load_scene(const std::string& path);

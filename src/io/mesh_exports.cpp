@@ -1,0 +1,137 @@
+#include "afpack/io/mesh_exports.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+#include <vector>
+
+#include "afpack/io/wkt.h"
+
+namespace afpack {
+
+namespace {
+
+// Every undirected edge once: the cells' and the boundary's.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> mesh_edges(const Mesh& m) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> e;
+  auto ring = [&](const std::uint32_t* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) e.push_back({std::min(r[i], r[(i + 1) % n]), std::max(r[i], r[(i + 1) % n])});
+  };
+  for (std::size_t c = 0; c < m.cells(); ++c) ring(m.cell(c), m.cell_size(c));
+  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r)
+    ring(m.boundary_verts.data() + m.boundary_first[r], m.boundary_first[r + 1] - m.boundary_first[r]);
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  return e;
+}
+
+long count_close_points(const Mesh& m, double d) {
+  std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
+  auto key = [](std::int64_t x, std::int64_t y) { return x * 73856093 ^ y * 19349663; };
+  auto cx = [&](double v) { return static_cast<std::int64_t>(std::floor(v / d)); };
+  for (std::uint32_t i = 0; i < m.points.size(); ++i) grid[key(cx(m.points[i].x), cx(m.points[i].y))].push_back(i);
+  long n = 0;
+  for (std::uint32_t i = 0; i < m.points.size(); ++i) {
+    const Vec2 p = m.points[i];
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy) {
+        const auto it = grid.find(key(cx(p.x) + dx, cx(p.y) + dy));
+        if (it == grid.end()) continue;
+        for (std::uint32_t j : it->second)
+          if (j > i && norm(m.points[j] - p) < d) ++n;
+      }
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string mesh_vtu(const Mesh& m) {
+  std::string s;
+  s += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+  s += "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" +
+       std::to_string(m.cells()) + "\">\n";
+  s += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec2& p : m.points) s += format_double(p.x) + " " + format_double(p.y) + " 0\n";
+  s += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) s += (i ? " " : "") + std::to_string(m.cell(c)[i]);
+    s += "\n";
+  }
+  s += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) s += std::to_string(m.cell_first[c + 1]) + "\n";
+  s += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) s += "7\n";  // VTK_POLYGON
+  s += "</DataArray>\n</Cells>\n<CellData Scalars=\"kind\">\n<DataArray type=\"Int32\" Name=\"kind\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) s += m.kind[c] == Mesh::particle ? "0\n" : "1\n";
+  s += "</DataArray>\n<DataArray type=\"Int32\" Name=\"id\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) s += std::to_string(c < m.particles ? c : c - m.particles) + "\n";
+  s += "</DataArray>\n<DataArray type=\"Float64\" Name=\"area\" format=\"ascii\">\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) s += format_double(m.area[c]) + "\n";
+  s += "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return s;
+}
+
+std::string mesh_off(const Mesh& m) {
+  std::string s = "OFF\n" + std::to_string(m.points.size()) + " " + std::to_string(m.cells()) + " 0\n";
+  for (const Vec2& p : m.points) s += format_double(p.x) + " " + format_double(p.y) + " 0\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    s += std::to_string(m.cell_size(c));
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) s += " " + std::to_string(m.cell(c)[i]);
+    s += "\n";
+  }
+  return s;
+}
+
+std::string mesh_veamy(const Mesh& m, long* close_points) {
+  if (close_points) *close_points = count_close_points(m, 1e-5);
+  std::string s = std::to_string(m.points.size()) + "\n";
+  for (const Vec2& p : m.points) s += format_double(p.x) + " " + format_double(p.y) + "\n";
+  s += std::to_string(m.cells()) + "\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    s += std::to_string(m.cell_size(c));
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) s += " " + std::to_string(m.cell(c)[i] + 1);
+    s += "\n";
+  }
+  return s;
+}
+
+std::string mesh_torres(const Mesh& m) {
+  const auto edges = mesh_edges(m);
+  std::vector<std::uint32_t> border;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> bsegs;
+  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r) {
+    const std::uint32_t b = m.boundary_first[r], n = m.boundary_first[r + 1] - b;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      border.push_back(m.boundary_verts[b + i]);
+      bsegs.push_back({m.boundary_verts[b + i], m.boundary_verts[b + (i + 1) % n]});
+    }
+  }
+  std::string s = std::to_string(m.points.size()) + " " + std::to_string(edges.size()) + " 1 " +
+                  std::to_string(m.particles) + " " + std::to_string(m.voids) + " " + std::to_string(border.size()) +
+                  " " + std::to_string(bsegs.size()) + "\n";
+  for (const Vec2& p : m.points) s += format_double(p.x) + " " + format_double(p.y) + "\n";
+  for (const auto& e : edges) s += std::to_string(e.first) + " " + std::to_string(e.second) + "\n";
+  s += "area\n";
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    s += std::to_string(m.cell_size(c));
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) s += " " + std::to_string(m.cell(c)[i]);
+    s += " " + format_double(m.area[c]) + "\n";
+  }
+  for (std::uint32_t b : border) s += std::to_string(b) + "\n";
+  for (const auto& e : bsegs) s += std::to_string(e.first) + " " + std::to_string(e.second) + "\n";
+  return s;
+}
+
+std::string contacts_csv(const Mesh& m) {
+  std::string s = "i,j,type,ax,ay,bx,by,nx,ny,gap,welded\n";
+  for (const Contact& c : m.contacts) {
+    s += std::to_string(c.i) + "," + std::to_string(c.j) + "," + to_string(c.type) + "," + format_double(c.a.x) + "," +
+         format_double(c.a.y) + "," + format_double(c.b.x) + "," + format_double(c.b.y) + "," +
+         format_double(c.normal.x) + "," + format_double(c.normal.y) + "," + format_double(c.gap) + "," +
+         (c.welded ? "1" : "0") + "\n";
+  }
+  return s;
+}
+
+}  // namespace afpack

@@ -1,0 +1,160 @@
+// CGAL Arrangement_2 of the mesh (CGAL-heavy: this is its only translation unit).
+#include "afpack/mesh/arrangement.h"
+
+#include <CGAL/Arr_extended_dcel.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/Arr_iostream.h>
+#include <CGAL/IO/Arr_text_formatter.h>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <sstream>
+
+#include "afpack/core/error.h"
+
+namespace afpack {
+
+namespace {
+
+struct Face_tag {
+  int kind = 2;  // 0 particle, 1 void, 2 outside or hole
+  long id = -1;
+};
+std::ostream& operator<<(std::ostream& os, const Face_tag& t) { return os << t.kind << ' ' << t.id; }
+std::istream& operator>>(std::istream& is, Face_tag& t) { return is >> t.kind >> t.id; }
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Traits = CGAL::Arr_segment_traits_2<K>;
+using Dcel = CGAL::Arr_face_extended_dcel<Traits, Face_tag>;
+using Arr = CGAL::Arrangement_2<Traits, Dcel>;
+using Formatter = CGAL::Arr_face_extended_text_formatter<Arr>;
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+double ccb_area(Arr::Ccb_halfedge_const_circulator c) {
+  const auto start = c;
+  const K::Point_2 o = c->source()->point();
+  double s = 0;
+  do {
+    const K::Point_2 a = c->source()->point(), b = c->target()->point();
+    s += (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+  } while (++c != start);
+  return 0.5 * s;
+}
+
+Arrangement_summary summarise(const Arr& arr, std::size_t particles, std::size_t cells) {
+  Arrangement_summary s;
+  s.vertices = arr.number_of_vertices();
+  s.edges = arr.number_of_edges();
+  s.faces = arr.number_of_faces();
+  s.cell_area.assign(cells, -1);
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    const Face_tag& t = f->data();
+    if (t.kind == 0) ++s.particle_faces;
+    else if (t.kind == 1) ++s.void_faces;
+    else ++s.outside_faces;
+    if (f->is_unbounded()) continue;
+    if (f->number_of_holes() > 0 && t.kind != 2) ++s.faces_with_holes;
+    if (t.kind == 2) continue;
+    const std::size_t c = t.kind == 0 ? static_cast<std::size_t>(t.id) : particles + static_cast<std::size_t>(t.id);
+    if (c < cells) {
+      double a = ccb_area(f->outer_ccb());
+      for (auto h = f->holes_begin(); h != f->holes_end(); ++h) a += ccb_area(*h);
+      s.cell_area[c] = a;
+    }
+  }
+  for (auto v = arr.vertices_begin(); v != arr.vertices_end(); ++v) s.vertex_xy.push_back({v->point().x(), v->point().y()});
+  std::sort(s.vertex_xy.begin(), s.vertex_xy.end());
+  return s;
+}
+
+}  // namespace
+
+Arrangement_summary mesh_arrangement(const Mesh& m, bool sweep, std::string* text) {
+  // Every undirected edge once, with the cell on the left of each direction.
+  std::map<std::pair<std::uint32_t, std::uint32_t>, long> left;  // (u, v) -> cell on the left of u->v
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    const std::uint32_t* r = m.cell(c);
+    const std::size_t n = m.cell_size(c);
+    for (std::size_t i = 0; i < n; ++i) left[{r[i], r[(i + 1) % n]}] = static_cast<long>(c);
+  }
+  std::vector<Traits::X_monotone_curve_2> curves;
+  auto add = [&](std::uint32_t a, std::uint32_t b) {
+    if (a > b) std::swap(a, b);
+    curves.emplace_back(K::Point_2(m.points[a].x, m.points[a].y), K::Point_2(m.points[b].x, m.points[b].y));
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> und;
+  for (const auto& e : left) und.push_back({std::min(e.first.first, e.first.second), std::max(e.first.first, e.first.second)});
+  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r) {
+    const std::uint32_t b = m.boundary_first[r], n = m.boundary_first[r + 1] - b;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const std::uint32_t u = m.boundary_verts[b + i], v = m.boundary_verts[b + (i + 1) % n];
+      und.push_back({std::min(u, v), std::max(u, v)});
+    }
+  }
+  std::sort(und.begin(), und.end());
+  und.erase(std::unique(und.begin(), und.end()), und.end());
+  for (const auto& e : und) add(e.first, e.second);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  Arr arr;
+  if (sweep) CGAL::insert(arr, curves.begin(), curves.end());
+  else CGAL::insert_non_intersecting_curves(arr, curves.begin(), curves.end());
+  const double build_s = seconds_since(t0);
+
+  // Tag: a face's outer CCB has the face on its left; look that halfedge up.
+  const auto t1 = std::chrono::steady_clock::now();
+  std::map<std::pair<double, double>, std::uint32_t> id;
+  for (std::uint32_t i = 0; i < m.points.size(); ++i) id[{m.points[i].x, m.points[i].y}] = i;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+    Face_tag t;
+    if (!f->is_unbounded()) {
+      const auto h = f->outer_ccb();
+      const auto u = id.find({h->source()->point().x(), h->source()->point().y()});
+      const auto v = id.find({h->target()->point().x(), h->target()->point().y()});
+      if (u != id.end() && v != id.end()) {
+        const auto c = left.find({u->second, v->second});
+        if (c != left.end()) {
+          const std::size_t cell = static_cast<std::size_t>(c->second);
+          t.kind = cell < m.particles ? 0 : 1;
+          t.id = static_cast<long>(cell < m.particles ? cell : cell - m.particles);
+        }
+      }
+    }
+    f->set_data(t);
+  }
+  const double tag_s = seconds_since(t1);
+  if (text) {
+    std::ostringstream os;
+    os.precision(17);
+    Formatter fmt;
+    CGAL::IO::write(arr, os, fmt);
+    *text = os.str();
+  }
+  Arrangement_summary s = summarise(arr, m.particles, m.cells());
+  s.build_s = build_s;
+  s.tag_s = tag_s;
+  return s;
+}
+
+Arrangement_summary read_arrangement(const std::string& text, const std::string& source, std::size_t cells) {
+  std::istringstream is(text);
+  Arr arr;
+  Formatter fmt;
+  try {
+    CGAL::IO::read(arr, is, fmt);
+  } catch (const std::exception& e) {
+    throw Input_error(source + ": not a CGAL arrangement text: " + e.what());
+  }
+  if (!is && !is.eof()) throw Input_error(source + ": not a CGAL arrangement text");
+  std::size_t particles = 0;
+  for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) particles += f->data().kind == 0;
+  return summarise(arr, particles, cells);
+}
+
+}  // namespace afpack
