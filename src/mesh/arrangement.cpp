@@ -10,10 +10,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <sstream>
 
 #include "afpack/core/error.h"
+#include "arrangement_sweep.h"
 
 namespace afpack {
 
@@ -101,10 +103,10 @@ Arrangement_summary mesh_arrangement(const Mesh& m, bool sweep, std::string* tex
   und.erase(std::unique(und.begin(), und.end()), und.end());
   for (const auto& e : und) add(e.first, e.second);
 
+  if (sweep) return mesh_arrangement_sweep(m, und);
   const auto t0 = std::chrono::steady_clock::now();
   Arr arr;
-  if (sweep) CGAL::insert(arr, curves.begin(), curves.end());
-  else CGAL::insert_non_intersecting_curves(arr, curves.begin(), curves.end());
+  CGAL::insert_non_intersecting_curves(arr, curves.begin(), curves.end());
   const double build_s = seconds_since(t0);
 
   // Tag: a face's outer CCB has the face on its left; look that halfedge up.
@@ -151,7 +153,16 @@ Arrangement_summary read_arrangement(const std::string& text, const std::string&
   } catch (const std::exception& e) {
     throw Input_error(source + ": not a CGAL arrangement text: " + e.what());
   }
-  if (!is && !is.eof()) throw Input_error(source + ": not a CGAL arrangement text");
+  // CGAL's reader leaves the stream failed even after a complete read: check the
+  // header's counts instead.
+  auto header = [&](const std::string& key) {
+    const auto at = text.find("# " + key + "\n");
+    return at == std::string::npos ? -1L : std::atol(text.c_str() + at + key.size() + 3);
+  };
+  if (header("number_of_vertices") != static_cast<long>(arr.number_of_vertices()) ||
+      header("number_of_edges") != static_cast<long>(arr.number_of_edges()) ||
+      header("number_of_faces") != static_cast<long>(arr.number_of_faces()))
+    throw Input_error(source + ": not a complete CGAL arrangement text (its counts do not match what was read)");
   std::size_t particles = 0;
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) particles += f->data().kind == 0;
   return summarise(arr, particles, cells);

@@ -41,4 +41,33 @@ check no-fit 2 "its inradius is 0.5, the smallest particle's inradius is 1.73" "
 [ ! -e "$tmp/nofit" ] || { echo "FAIL: no-fit wrote $tmp/nofit"; fail=1; }
 # verify reports the largest empty disc.
 check verify-led 0 '"largest_empty_disc": {"radius": ' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt"
+# A plain scene writes no mesh file and its report has no "mesh" object.
+for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv; do
+  [ ! -e "$tmp/o/$f" ] || { echo "FAIL: plain pack wrote $f"; fail=1; }
+done
+grep -q '"mesh"' "$tmp/o/report.json" && { echo "FAIL: plain pack report has a mesh object"; fail=1; }
+# "outputs": ["mesh"] writes every mesh file, and only what is listed (plus report.json).
+sed 's|^{|{"outputs": ["mesh"], "mesh": {"weld_tolerance": 1e-9},|' "$data/default.json" > "$tmp/mesh.json"
+check pack-mesh 0 '"porosity"' "$bin" pack "$tmp/mesh.json" --out "$tmp/om" --max-particles 300
+for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv report.json; do
+  [ -s "$tmp/om/$f" ] || { echo "FAIL: pack with mesh outputs: missing $f"; fail=1; }
+done
+[ ! -e "$tmp/om/particles.wkt" ] || { echo "FAIL: particles.wkt written though not listed"; fail=1; }
+sed 's|^{|{"outputs": ["contacts.csv", "particles.wkt"],|' "$data/default.json" > "$tmp/mesh1.json"
+check pack-one-mesh-file 0 "" "$bin" pack "$tmp/mesh1.json" --out "$tmp/om1" --max-particles 100
+[ -s "$tmp/om1/contacts.csv" ] && [ -s "$tmp/om1/particles.wkt" ] && [ ! -e "$tmp/om1/mesh.vtu" ] ||
+  { echo "FAIL: outputs [contacts.csv, particles.wkt] wrote: $(ls "$tmp/om1")"; fail=1; }
+sed 's|^{|{"outputs": ["mesh.vtk"],|' "$data/default.json" > "$tmp/badout.json"
+check bad-output-name 2 "outputs\[0\]: unknown output 'mesh.vtk'" "$bin" pack "$tmp/badout.json" --out "$tmp/ob"
+sed 's|^{|{"mesh": {"weld_tol": 1},|' "$data/default.json" > "$tmp/badmesh.json"
+check bad-mesh-field 2 "mesh.weld_tol: unknown field" "$bin" pack "$tmp/badmesh.json" --out "$tmp/ob"
+# afpack mesh on a packing file: verified first, then meshed; a bad packing is refused.
+check mesh-cmd 0 '"voids"' "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt" --out "$tmp/mo"
+for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv report.json; do
+  [ -s "$tmp/mo/$f" ] || { echo "FAIL: afpack mesh: missing $f"; fail=1; }
+done
+check mesh-uncertified 1 "not certified" "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/bad.wkt" --out "$tmp/mbad"
+[ ! -e "$tmp/mbad" ] || { echo "FAIL: mesh of a bad packing wrote $tmp/mbad"; fail=1; }
+check mesh-bad-tol 2 "--weld-tolerance: 'x' is not a number" "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt" --out "$tmp/mt" --weld-tolerance x
+check mesh-missing 2 "expected --domain" "$bin" mesh --domain "$tmp/o/domain.wkt" --out "$tmp/mt"
 exit $fail
