@@ -37,8 +37,8 @@ const char* usage =
     "              [--kernel filtered|exact]\n"
     "      Verifies the packing file (exit 1 if it is not certified), then meshes particles and voids\n"
     "      (contacts within T times the smaller particle's circumradius welded; default 1e-9) and writes\n"
-    "      DIR/arrangement.txt, mesh.vtu, mesh.off, mesh_veamy.txt, mesh_torres.txt, contacts.csv and\n"
-    "      report.json atomically. Example:\n"
+    "      DIR/arrangement.txt, mesh.vtu, mesh.off, mesh_veamy.txt, mesh_torres.txt, contacts.csv,\n"
+    "      mesh.svg and report.json atomically. Example:\n"
     "        afpack mesh --domain out/domain.wkt --particles out/particles.wkt --out out/mesh\n"
     "  afpack verify --domain D.wkt --particles P.wkt\n"
     "      Exact check of a packing file as written: all particles convex, inside the closed domain,\n"
@@ -162,6 +162,10 @@ nlohmann::ordered_json mesh_stage(const Domain& domain, const Polygon_list& part
   }
   if (wants("mesh_torres.txt")) stage.add("mesh_torres.txt", mesh_torres(m));
   if (wants("contacts.csv")) stage.add("contacts.csv", contacts_csv(m));
+  if (wants("mesh.svg")) {
+    const std::string svg = mesh_svg(m);
+    if (!svg.empty()) stage.add("mesh.svg", svg);
+  }
   if (m.open_contacts > 0)
     std::cerr << "afpack: warning: mesh: " << m.open_contacts << " contacts could not be welded and stay open\n";
   return j;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <unordered_map>
 #include <vector>
 
@@ -121,6 +122,43 @@ std::string mesh_torres(const Mesh& m) {
   for (std::uint32_t b : border) s += std::to_string(b) + "\n";
   for (const auto& e : bsegs) s += std::to_string(e.first) + " " + std::to_string(e.second) + "\n";
   return s;
+}
+
+std::string mesh_svg(const Mesh& m, std::size_t max_cells) {
+  if (m.cells() > max_cells || m.points.empty()) return {};
+  Vec2 lo = m.points[0], hi = m.points[0];
+  for (const Vec2& p : m.points) lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+  const double w = hi.x - lo.x, h = hi.y - lo.y, mg = 0.02 * std::max(w, h), px = 900.0 / std::max(w, h);
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"%.9g %.9g %.9g %.9g\">\n",
+                (w + 2 * mg) * px, (h + 2 * mg) * px, lo.x - mg, -hi.y - mg, w + 2 * mg, h + 2 * mg);
+  std::string s = buf;
+  std::snprintf(buf, sizeof buf, "<g transform=\"scale(1,-1)\" stroke=\"#222\" stroke-width=\"%.6g\">\n", 0.4 / px);
+  s += buf;
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    // Voids get a light edge so that neighbouring void cells stay apart.
+    s += m.kind[c] == Mesh::particle ? "<polygon fill=\"#4e79a7\" points=\""
+                                     : "<polygon fill=\"#f28e2b\" stroke=\"#fff4e6\" points=\"";
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) {
+      const Vec2 p = m.points[m.cell(c)[i]];
+      std::snprintf(buf, sizeof buf, "%.7g,%.7g ", p.x, p.y);
+      s += buf;
+    }
+    s += "\"/>\n";
+  }
+  std::snprintf(buf, sizeof buf, "</g>\n<g transform=\"scale(1,-1)\" fill=\"none\" stroke=\"#000\" stroke-width=\"%.6g\">\n", 1.2 / px);
+  s += buf;
+  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r) {
+    s += "<polygon points=\"";
+    for (std::uint32_t i = m.boundary_first[r]; i < m.boundary_first[r + 1]; ++i) {
+      const Vec2 p = m.points[m.boundary_verts[i]];
+      std::snprintf(buf, sizeof buf, "%.7g,%.7g ", p.x, p.y);
+      s += buf;
+    }
+    s += "\"/>\n";
+  }
+  return s + "</g>\n</svg>\n";
 }
 
 std::string contacts_csv(const Mesh& m) {

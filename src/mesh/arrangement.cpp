@@ -11,7 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
-#include <map>
+#include <tuple>
 #include <sstream>
 
 #include "afpack/core/error.h"
@@ -78,20 +78,23 @@ Arrangement_summary summarise(const Arr& arr, std::size_t particles, std::size_t
 }  // namespace
 
 Arrangement_summary mesh_arrangement(const Mesh& m, bool sweep, std::string* text) {
-  // Every undirected edge once, with the cell on the left of each direction.
-  std::map<std::pair<std::uint32_t, std::uint32_t>, long> left;  // (u, v) -> cell on the left of u->v
+  // Every undirected edge once; the cell on the left of each directed cell edge, as
+  // sorted (u << 32 | v, cell) pairs.
+  std::vector<std::pair<std::uint64_t, long>> left;
+  left.reserve(m.cell_verts.size());
   for (std::size_t c = 0; c < m.cells(); ++c) {
     const std::uint32_t* r = m.cell(c);
     const std::size_t n = m.cell_size(c);
-    for (std::size_t i = 0; i < n; ++i) left[{r[i], r[(i + 1) % n]}] = static_cast<long>(c);
+    for (std::size_t i = 0; i < n; ++i)
+      left.push_back({(static_cast<std::uint64_t>(r[i]) << 32) | r[(i + 1) % n], static_cast<long>(c)});
   }
-  std::vector<Traits::X_monotone_curve_2> curves;
-  auto add = [&](std::uint32_t a, std::uint32_t b) {
-    if (a > b) std::swap(a, b);
-    curves.emplace_back(K::Point_2(m.points[a].x, m.points[a].y), K::Point_2(m.points[b].x, m.points[b].y));
-  };
+  std::sort(left.begin(), left.end());
   std::vector<std::pair<std::uint32_t, std::uint32_t>> und;
-  for (const auto& e : left) und.push_back({std::min(e.first.first, e.first.second), std::max(e.first.first, e.first.second)});
+  und.reserve(left.size());
+  for (const auto& e : left) {
+    const std::uint32_t u = static_cast<std::uint32_t>(e.first >> 32), v = static_cast<std::uint32_t>(e.first);
+    und.push_back({std::min(u, v), std::max(u, v)});
+  }
   for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r) {
     const std::uint32_t b = m.boundary_first[r], n = m.boundary_first[r + 1] - b;
     for (std::uint32_t i = 0; i < n; ++i) {
@@ -101,7 +104,11 @@ Arrangement_summary mesh_arrangement(const Mesh& m, bool sweep, std::string* tex
   }
   std::sort(und.begin(), und.end());
   und.erase(std::unique(und.begin(), und.end()), und.end());
-  for (const auto& e : und) add(e.first, e.second);
+  std::vector<Traits::X_monotone_curve_2> curves;
+  curves.reserve(und.size());
+  for (const auto& e : und)
+    curves.emplace_back(K::Point_2(m.points[e.first].x, m.points[e.first].y),
+                        K::Point_2(m.points[e.second].x, m.points[e.second].y));
 
   if (sweep) return mesh_arrangement_sweep(m, und);
   const auto t0 = std::chrono::steady_clock::now();
@@ -111,17 +118,28 @@ Arrangement_summary mesh_arrangement(const Mesh& m, bool sweep, std::string* tex
 
   // Tag: a face's outer CCB has the face on its left; look that halfedge up.
   const auto t1 = std::chrono::steady_clock::now();
-  std::map<std::pair<double, double>, std::uint32_t> id;
-  for (std::uint32_t i = 0; i < m.points.size(); ++i) id[{m.points[i].x, m.points[i].y}] = i;
+  // Point -> mesh point id: the points sorted by (x, y) (they are distinct).
+  std::vector<std::uint32_t> by_xy(m.points.size());
+  for (std::uint32_t i = 0; i < by_xy.size(); ++i) by_xy[i] = i;
+  auto less_xy = [&](std::uint32_t a, std::uint32_t b) {
+    return std::tie(m.points[a].x, m.points[a].y) < std::tie(m.points[b].x, m.points[b].y);
+  };
+  std::sort(by_xy.begin(), by_xy.end(), less_xy);
+  auto find_id = [&](const K::Point_2& p) -> long {
+    const auto it = std::lower_bound(by_xy.begin(), by_xy.end(), p, [&](std::uint32_t a, const K::Point_2& q) {
+      return std::make_pair(m.points[a].x, m.points[a].y) < std::make_pair(q.x(), q.y());
+    });
+    return it != by_xy.end() && m.points[*it].x == p.x() && m.points[*it].y == p.y() ? static_cast<long>(*it) : -1;
+  };
   for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
     Face_tag t;
     if (!f->is_unbounded()) {
       const auto h = f->outer_ccb();
-      const auto u = id.find({h->source()->point().x(), h->source()->point().y()});
-      const auto v = id.find({h->target()->point().x(), h->target()->point().y()});
-      if (u != id.end() && v != id.end()) {
-        const auto c = left.find({u->second, v->second});
-        if (c != left.end()) {
+      const long u = find_id(h->source()->point()), v = find_id(h->target()->point());
+      if (u >= 0 && v >= 0) {
+        const std::uint64_t key = (static_cast<std::uint64_t>(u) << 32) | static_cast<std::uint64_t>(v);
+        const auto c = std::lower_bound(left.begin(), left.end(), std::make_pair(key, -1L));
+        if (c != left.end() && c->first == key) {
           const std::size_t cell = static_cast<std::size_t>(c->second);
           t.kind = cell < m.particles ? 0 : 1;
           t.id = static_cast<long>(cell < m.particles ? cell : cell - m.particles);

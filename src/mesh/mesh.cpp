@@ -72,17 +72,28 @@ void Polygon_list::add(const Ring& r) {
 }
 
 void Spaces_graph::build(std::vector<Edge_record> edges) {
+  // Bucket by the smaller node (linear), then sort each small bucket.
   for (auto& e : edges)
     if (e.a > e.b) std::swap(e.a, e.b);
-  std::sort(edges.begin(), edges.end(), [](const Edge_record& x, const Edge_record& y) {
-    return std::tie(x.a, x.b, x.bridge) < std::tie(y.a, y.b, y.bridge);
-  });
+  std::vector<std::uint32_t> start(nodes() + 1, 0);
+  for (const auto& e : edges) ++start[e.a + 1];
+  for (std::size_t i = 0; i < nodes(); ++i) start[i + 1] += start[i];
+  std::vector<Edge_record> sorted(edges.size());
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (const auto& e : edges) sorted[fill[e.a]++] = e;
+  }
   links.clear();
-  for (const auto& e : edges) {
-    if (links.empty() || links.back().a != e.a || links.back().b != e.b || links.back().bridge != e.bridge)
-      links.push_back({e.a, e.b, 0, 0, e.bridge});
-    links.back().length += e.length;
-    links.back().edges += 1;
+  for (std::size_t n = 0; n < nodes(); ++n) {
+    auto* b = sorted.data() + start[n];
+    auto* e = sorted.data() + start[n + 1];
+    std::sort(b, e, [](const Edge_record& x, const Edge_record& y) { return std::tie(x.b, x.bridge) < std::tie(y.b, y.bridge); });
+    for (auto* r = b; r != e; ++r) {
+      if (links.empty() || links.back().a != r->a || links.back().b != r->b || links.back().bridge != r->bridge)
+        links.push_back({r->a, r->b, 0, 0, r->bridge});
+      links.back().length += r->length;
+      links.back().edges += 1;
+    }
   }
   first.assign(nodes() + 1, 0);
   for (const auto& l : links) ++first[l.a + 1], ++first[l.b + 1];
@@ -139,7 +150,7 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   m.particles = particles.count();
 
   // 1. Contacts (grown pairs: every pair that a weld could make overlap).
-  const Candidates cand = candidate_pairs(t, 2.0);
+  Candidates cand = candidate_pairs(t, 2.0);
   std::vector<Contact_feature> feat = find_features(t, cand);
   {
     // Boundary rings that touch at a vertex (a validated domain allows it) share it.
@@ -176,14 +187,16 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   std::vector<char> blocked(t.rings(), 0);
   Welded w;
   Topology topo;
-  double check_s = 0;
+  double topo_s = 0, check_s = 0;
   for (int round = 0;; ++round) {
     w = weld(t, feat, blocked);
     std::vector<char> bad = w.bad;
     const auto tc = std::chrono::steady_clock::now();
     topo = build_topology(t, w, {}, bad);
+    const auto tx = std::chrono::steady_clock::now();
+    topo_s += std::chrono::duration<double>(tx - tc).count();
     check_crossings(t, w, topo, cand, bad);
-    check_s += seconds_since(tc);
+    check_s += seconds_since(tx);
     bool any = false, fresh = false;
     for (std::size_t r = nb; r < t.rings(); ++r)
       if (bad[r]) {
@@ -201,8 +214,10 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
     }
     ++m.rollbacks;
   }
-  m.times.weld_s = seconds_since(t1) - check_s;
-  m.times.topology_s = check_s;
+  cand = Candidates();  // no longer needed: free it before the larger structures below
+  m.times.weld_s = seconds_since(t1) - check_s - topo_s;
+  m.times.topology_s = topo_s;
+  m.times.check_s = check_s;
 
   // 4. Voids.
   t1 = std::chrono::steady_clock::now();
@@ -239,6 +254,8 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   for (std::uint32_t v = 0; v < t.pos.size(); ++v)
     m.max_vertex_move = std::max(m.max_vertex_move, norm(t.pos[w.rep[v]] - t.pos[v]));
 
+  m.times.cells_s = seconds_since(t1);
+  t1 = std::chrono::steady_clock::now();
   // 6. Spaces graph: one record per mesh edge, by the owners of its two sides.
   m.graph.particles = m.particles, m.graph.voids = nv, m.graph.boundaries = static_cast<std::size_t>(nb);
   auto node = [&](std::uint32_t h) {
@@ -255,6 +272,8 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
     rec.push_back({a, b, norm(topo.points[topo.ev[e]] - topo.points[topo.eu[e]]), topo.bridge[e] != 0});
   }
   m.graph.build(std::move(rec));
+  m.times.graph_s = seconds_since(t1);
+  t1 = std::chrono::steady_clock::now();
 
   // 7. Contacts: one per touching pair of particles, and one per particle and
   // boundary segment (a particle in a corner has two), classified from the topology.
@@ -389,7 +408,7 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
     const int aj = a.j < 0 ? std::numeric_limits<int>::max() : a.j, bj = b.j < 0 ? std::numeric_limits<int>::max() : b.j;
     return std::tie(a.i, aj) < std::tie(b.i, bj);
   });
-  m.times.graph_s = seconds_since(t1);
+  m.times.contact_list_s = seconds_since(t1);
   m.times.total_s = seconds_since(t0);
   return m;
 }

@@ -78,8 +78,11 @@ std::string mesh_report_json(const Mesh& m, const Domain& domain) {
   r["tolerance_floor"] = m.tolerance_floor;
   r["rollbacks"] = m.rollbacks;
   r["spaces_graph"] = {{"nodes", m.graph.nodes()}, {"links", m.graph.links.size()}};
-  r["times"] = {{"contacts_s", m.times.contacts_s}, {"weld_s", m.times.weld_s}, {"check_s", m.times.topology_s},
-                {"voids_s", m.times.voids_s},       {"cells_graph_s", m.times.graph_s}, {"total_s", m.times.total_s}};
+  r["times"] = {{"contacts_s", m.times.contacts_s}, {"weld_s", m.times.weld_s},
+                {"topology_s", m.times.topology_s}, {"check_s", m.times.check_s},
+                {"voids_s", m.times.voids_s},       {"cells_s", m.times.cells_s},
+                {"graph_s", m.times.graph_s},       {"contact_list_s", m.times.contact_list_s},
+                {"total_s", m.times.total_s}};
   return r.dump();
 }
 

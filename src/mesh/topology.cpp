@@ -198,11 +198,27 @@ void check_crossings(const Ring_table& t, const Welded& w, const Topology& topo,
     const std::uint32_t b0 = w.first[r], n = w.first[r + 1] - b0;
     for (std::uint32_t i = 0; i < n; ++i) f(topo.point_of[w.verts[b0 + i]], topo.point_of[w.verts[b0 + (i + 1) % n]]);
   };
+  auto ring_box = [&](int r, Vec2& lo, Vec2& hi) {
+    lo = hi = topo.points[topo.point_of[w.verts[w.first[r]]]];
+    for (std::uint32_t i = w.first[r]; i < w.first[r + 1]; ++i) {
+      const Vec2 p = topo.points[topo.point_of[w.verts[i]]];
+      lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)}, hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
+    }
+  };
   auto check_pair = [&](int A, int B) {
+    // Only edges of A that meet B's box can cross B (and the same for B).
+    Vec2 alo, ahi, blo, bhi;
+    ring_box(A, alo, ahi), ring_box(B, blo, bhi);
+    auto meets = [](Vec2 p, Vec2 q, Vec2 lo, Vec2 hi) {
+      return std::max(p.x, q.x) >= lo.x && std::min(p.x, q.x) <= hi.x && std::max(p.y, q.y) >= lo.y &&
+             std::min(p.y, q.y) <= hi.y;
+    };
     bool hit = false;
     ring_edges(A, [&](std::uint32_t a, std::uint32_t b) {
-      if (hit) return;
-      ring_edges(B, [&](std::uint32_t p, std::uint32_t q) { hit = hit || edges_cross(a, b, p, q); });
+      if (hit || !meets(topo.points[a], topo.points[b], blo, bhi)) return;
+      ring_edges(B, [&](std::uint32_t p, std::uint32_t q) {
+        hit = hit || (meets(topo.points[p], topo.points[q], alo, ahi) && edges_cross(a, b, p, q));
+      });
     });
     return hit;
   };
@@ -254,50 +270,51 @@ struct Cycle {
   int parent = -1;               // traced face it came from
 };
 
-// Traces the void faces and splits each at repeated points into simple sub-cycles.
-void trace(const Topology& topo, std::vector<Cycle>& pos_cycles, std::vector<Cycle>& holes,
-           std::vector<int>& face_of) {
+// Traces the void faces and splits each at repeated points into simple sub-cycles:
+// positive ones are cells (appended to `cells`, CSR), negative ones holes.
+void trace(const Topology& topo, Void_cycles& cells, std::vector<Cycle>& holes, std::vector<int>& face_of) {
   const std::size_t nh = topo.owner.size();
   face_of.assign(nh, -1);
+  cells.first.assign(1, 0);
+  cells.halfedges.clear();
   std::vector<std::uint32_t> seen_at(topo.points.size(), std::numeric_limits<std::uint32_t>::max());
   int faces = 0;
-  std::vector<std::uint32_t> ids;
-  auto emit = [&](Cycle&& c) {
+  std::vector<std::uint32_t> ids, cyc, stack;
+  auto emit = [&](int face, const std::uint32_t* b, const std::uint32_t* e) {
     ids.clear();
-    for (std::uint32_t g : c.h) ids.push_back(topo.origin(g));
+    for (const std::uint32_t* g = b; g != e; ++g) ids.push_back(topo.origin(*g));
     double a = 0;
     const int o = cycle_orientation(topo.points, ids.data(), ids.size(), a);
-    if (o != 0) (o > 0 ? pos_cycles : holes).push_back(std::move(c));  // 0: an edge walked both ways
+    if (o > 0) {
+      cells.halfedges.insert(cells.halfedges.end(), b, e);
+      cells.first.push_back(static_cast<std::uint32_t>(cells.halfedges.size()));
+    } else if (o < 0) {
+      holes.push_back({std::vector<std::uint32_t>(b, e), face});
+    }  // 0: an edge walked both ways
   };
   for (std::uint32_t h0 = 0; h0 < nh; ++h0) {
     if (topo.owner[h0] != void_side || face_of[h0] >= 0) continue;
     const int face = faces++;
-    std::vector<std::uint32_t> cyc;
+    cyc.clear();
     for (std::uint32_t h = h0; face_of[h] < 0; h = topo.next(h)) {
       face_of[h] = face;
       cyc.push_back(h);
     }
     // Split at repeated origins with a stack (each point's position on it).
-    std::vector<std::uint32_t> stack;
+    stack.clear();
     for (std::uint32_t h : cyc) {
       const std::uint32_t o = topo.origin(h);
       if (seen_at[o] != std::numeric_limits<std::uint32_t>::max()) {
         const std::uint32_t k = seen_at[o];
-        Cycle c;
-        c.parent = face;
-        c.h.assign(stack.begin() + k, stack.end());
-        for (std::uint32_t g : c.h) seen_at[topo.origin(g)] = std::numeric_limits<std::uint32_t>::max();
+        for (std::size_t i = k; i < stack.size(); ++i) seen_at[topo.origin(stack[i])] = std::numeric_limits<std::uint32_t>::max();
+        emit(face, stack.data() + k, stack.data() + stack.size());
         stack.resize(k);
-        emit(std::move(c));
       }
       seen_at[o] = static_cast<std::uint32_t>(stack.size());
       stack.push_back(h);
     }
-    Cycle c;
-    c.parent = face;
-    c.h = stack;
-    for (std::uint32_t g : c.h) seen_at[topo.origin(g)] = std::numeric_limits<std::uint32_t>::max();
-    emit(std::move(c));
+    for (std::uint32_t g : stack) seen_at[topo.origin(g)] = std::numeric_limits<std::uint32_t>::max();
+    emit(face, stack.data(), stack.data() + stack.size());
   }
 }
 
@@ -449,20 +466,56 @@ bool ray_in_face(const Topology& topo, const std::vector<int>& face_of, std::uin
 
 }  // namespace
 
+// Appends bridge edges (void on both sides) and re-sorts the rotation only where they
+// start or end.
+void add_bridges(Topology& topo, const std::vector<std::pair<std::uint32_t, std::uint32_t>>& br) {
+  const std::size_t np = topo.points.size();
+  std::vector<char> touched(np, 0);
+  for (const auto& b : br) {
+    topo.eu.push_back(std::min(b.first, b.second));
+    topo.ev.push_back(std::max(b.first, b.second));
+    topo.owner.push_back(void_side);
+    topo.owner.push_back(void_side);
+    topo.bridge.push_back(1);
+    touched[b.first] = touched[b.second] = 1;
+  }
+  const std::size_t nh = topo.owner.size();
+  std::vector<std::uint32_t> first(np + 1, 0), rot(nh);
+  for (std::uint32_t h = 0; h < nh; ++h) ++first[topo.origin(h) + 1];
+  for (std::size_t p = 0; p < np; ++p) first[p + 1] += first[p];
+  std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+  for (std::size_t p = 0; p < np; ++p)
+    for (std::uint32_t i = topo.rot_first[p]; i < topo.rot_first[p + 1]; ++i) rot[fill[p]++] = topo.rot[i];
+  for (std::uint32_t h = static_cast<std::uint32_t>(2 * (topo.eu.size() - br.size())); h < nh; ++h)
+    rot[fill[topo.origin(h)]++] = h;
+  topo.rot_first.swap(first);
+  topo.rot.swap(rot);
+  topo.rot_pos.resize(nh);
+  for (std::size_t p = 0; p < np; ++p) {
+    auto* b = topo.rot.data() + topo.rot_first[p];
+    auto* e = topo.rot.data() + topo.rot_first[p + 1];
+    if (touched[p]) {
+      const Vec2 o = topo.points[p];
+      std::sort(b, e, [&](std::uint32_t x, std::uint32_t y) {
+        return compare_dir(o, topo.points[topo.target(x)], topo.points[topo.target(y)]) < 0;
+      });
+      for (auto* q = b; q + 1 < e; ++q)
+        if (compare_dir(o, topo.points[topo.target(*q)], topo.points[topo.target(q[1])]) == 0)
+          throw Input_error("mesh: internal: a bridge runs along an edge");
+    }
+    for (auto* q = b; q != e; ++q) topo.rot_pos[*q] = static_cast<std::uint32_t>(q - b);
+  }
+}
+
 Void_cycles trace_voids(const Ring_table& t, const Welded& w, Topology& topo) {
   Void_cycles out;
-  std::vector<char> bad(t.rings(), 0);
+  (void)t;
+  (void)w;
   for (int round = 0;; ++round) {
-    std::vector<Cycle> cells, holes;
+    std::vector<Cycle> holes;
     std::vector<int> face_of;
-    trace(topo, cells, holes, face_of);
-    if (holes.empty()) {
-      for (const Cycle& c : cells) {
-        out.halfedges.insert(out.halfedges.end(), c.h.begin(), c.h.end());
-        out.first.push_back(static_cast<std::uint32_t>(out.halfedges.size()));
-      }
-      return out;
-    }
+    trace(topo, out, holes, face_of);
+    if (holes.empty()) return out;
     if (round == 4) {
       const Vec2 p = topo.points[topo.origin(holes[0].h[0])];
       throw Input_error("mesh: a void face with a hole near (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
@@ -513,11 +566,7 @@ Void_cycles trace_voids(const Ring_table& t, const Welded& w, Topology& topo) {
     for (std::uint32_t v = 0; v < topo.point_of.size(); ++v)
       if (topo.point_of[v] != std::numeric_limits<std::uint32_t>::max()) vertex_of[topo.point_of[v]] = v;
     for (const auto& a : added) out.bridges.push_back({vertex_of[a.first], vertex_of[a.second]});
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> as_points;
-    for (const auto& b : out.bridges) as_points.push_back({topo.point_of[b.first], topo.point_of[b.second]});
-    topo = build_topology(t, w, as_points, bad);
-    if (std::find(bad.begin(), bad.end(), 1) != bad.end())
-      throw Input_error("mesh: internal: a bridge edge broke the rotation system");
+    add_bridges(topo, added);
   }
 }
 

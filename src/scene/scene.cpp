@@ -430,12 +430,12 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
 const std::vector<std::string>& output_names() {
   static const std::vector<std::string> v = {"particles.wkt", "particles.csv", "domain.wkt",   "packing.svg",
                                              "mesh",          "arrangement.txt", "mesh.vtu",   "mesh.off",
-                                             "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv"};
+                                             "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv", "mesh.svg"};
   return v;
 }
 const std::vector<std::string>& mesh_output_names() {
-  static const std::vector<std::string> v = {"arrangement.txt", "mesh.vtu", "mesh.off", "mesh_veamy.txt",
-                                             "mesh_torres.txt", "contacts.csv"};
+  static const std::vector<std::string> v = {"arrangement.txt", "mesh.vtu",     "mesh.off", "mesh_veamy.txt",
+                                             "mesh_torres.txt", "contacts.csv", "mesh.svg"};
   return v;
 }
 bool Scene::wants(const std::string& file) const {

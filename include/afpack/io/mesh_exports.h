@@ -19,6 +19,9 @@ std::string mesh_veamy(const Mesh& m, long* close_points = nullptr);
 /// then points, edges, property names, polygons and spaces (index lists, then area),
 /// border points and border segments; indices 0-based.
 std::string mesh_torres(const Mesh& m);
+/// SVG of the cells: particles blue, voids orange, the boundary black; empty above
+/// max_cells.
+std::string mesh_svg(const Mesh& m, std::size_t max_cells = 400000);
 /// i,j,type,ax,ay,bx,by,nx,ny,gap,welded (j = -1: the boundary).
 std::string contacts_csv(const Mesh& m);
 

@@ -36,7 +36,12 @@ struct Polygon_list {
 };
 
 struct Mesh_times {
-  double contacts_s = 0, weld_s = 0, topology_s = 0, voids_s = 0, graph_s = 0, total_s = 0;
+  double contacts_s = 0;      ///< broad phase and contact features
+  double weld_s = 0;          ///< clusters and edge splits (all rounds)
+  double topology_s = 0;      ///< half-edges, rotation system and its exact check
+  double check_s = 0;         ///< exact crossing check of welded neighbours
+  double voids_s = 0;         ///< void faces and their cuts
+  double cells_s = 0, graph_s = 0, contact_list_s = 0, total_s = 0;
 };
 
 struct Mesh {
