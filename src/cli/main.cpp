@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "afpack/core/error.h"
+#include "afpack/core/memory.h"
 #include "afpack/core/shape.h"
 #include "afpack/io/mesh_exports.h"
 #include "afpack/io/outputs.h"
@@ -325,6 +326,7 @@ int cmd_verify(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory();
   try {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
       std::cout << usage;

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #ifdef __linux__
+#include <malloc.h>
 #include <sys/mman.h>
 #endif
 
@@ -18,6 +19,17 @@ void advise_huge_pages(const void* p, std::size_t bytes) {
 #else
   (void)p;
   (void)bytes;
+#endif
+}
+
+void keep_freed_memory() {
+#if defined(__linux__) && defined(__GLIBC__)
+  // Stages (pack, verify, mesh) each allocate and free arrays of tens of MB; by default
+  // glibc returns them to the kernel and the next stage faults every page in again
+  // (measured: half of the mesh stage's time at 1e6 particles on this VM). Keep them.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);
 #endif
 }
 

@@ -227,7 +227,11 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
 
   // 5. Cells.
   t1 = std::chrono::steady_clock::now();
-  m.points = topo.points;
+  // The rotation system is not needed past the voids; the points move to the mesh.
+  m.points = std::move(topo.points);
+  std::vector<std::uint32_t>().swap(topo.rot);
+  std::vector<std::uint32_t>().swap(topo.rot_pos);
+  std::vector<std::uint32_t>().swap(topo.rot_first);
   const std::size_t nv = vc.first.size() - 1;
   m.voids = nv;
   m.kind.assign(m.particles, Mesh::particle);
@@ -269,7 +273,7 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   for (std::uint32_t e = 0; e < topo.eu.size(); ++e) {
     const int a = node(2 * e), b = node(2 * e + 1);
     if (a < 0 || b < 0 || a == b) continue;  // a cut inside one cell
-    rec.push_back({a, b, norm(topo.points[topo.ev[e]] - topo.points[topo.eu[e]]), topo.bridge[e] != 0});
+    rec.push_back({a, b, norm(m.points[topo.ev[e]] - m.points[topo.eu[e]]), topo.bridge[e] != 0});
   }
   m.graph.build(std::move(rec));
   m.times.graph_s = seconds_since(t1);
@@ -374,14 +378,14 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
       c.type = Contact_type::edge_edge;
       // The shared piece: the extreme points of the shared edges along the first one.
       const std::uint32_t e0 = shared[sh].e;
-      const Vec2 a0 = topo.points[topo.eu[e0]], d = topo.points[topo.ev[e0]] - a0;
+      const Vec2 a0 = m.points[topo.eu[e0]], d = m.points[topo.ev[e0]] - a0;
       double lo = 0, hi = 0;
       c.a = c.b = a0;
       for (std::size_t k = sh; k < se; ++k)
         for (std::uint32_t q : {topo.eu[shared[k].e], topo.ev[shared[k].e]}) {
-          const double u = dot(topo.points[q] - a0, d);
-          if (u < lo) lo = u, c.a = topo.points[q];
-          if (u > hi) hi = u, c.b = topo.points[q];
+          const double u = dot(m.points[q] - a0, d);
+          if (u < lo) lo = u, c.a = m.points[q];
+          if (u > hi) hi = u, c.b = m.points[q];
         }
       const Vec2 dir = unit(c.b - c.a);
       c.normal = Vec2{dir.y, -dir.x};

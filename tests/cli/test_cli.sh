@@ -53,6 +53,11 @@ for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contac
   [ -s "$tmp/om/$f" ] || { echo "FAIL: pack with mesh outputs: missing $f"; fail=1; }
 done
 [ ! -e "$tmp/om/particles.wkt" ] || { echo "FAIL: particles.wkt written though not listed"; fail=1; }
+# Deterministic: the same scene and seed give byte-identical mesh files.
+"$bin" pack "$tmp/mesh.json" --out "$tmp/om2" --max-particles 300 > /dev/null 2>&1
+for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv mesh.svg; do
+  cmp -s "$tmp/om/$f" "$tmp/om2/$f" || { echo "FAIL: $f differs between two identical runs"; fail=1; }
+done
 sed 's|^{|{"outputs": ["contacts.csv", "particles.wkt"],|' "$data/default.json" > "$tmp/mesh1.json"
 check pack-one-mesh-file 0 "" "$bin" pack "$tmp/mesh1.json" --out "$tmp/om1" --max-particles 100
 [ -s "$tmp/om1/contacts.csv" ] && [ -s "$tmp/om1/particles.wkt" ] && [ ! -e "$tmp/om1/mesh.vtu" ] ||

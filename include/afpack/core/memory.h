@@ -8,4 +8,8 @@ namespace afpack {
 /// 8 MB: ~500 page faults per MB become ~1. Advice only; a no-op where unsupported.
 void advise_huge_pages(const void* p, std::size_t bytes);
 
+/// For a batch process: freed memory stays with the process for the next stage instead
+/// of being returned to the kernel and faulted in again. glibc only; a no-op elsewhere.
+void keep_freed_memory();
+
 }  // namespace afpack
