@@ -16,6 +16,9 @@ find_package(CGAL REQUIRED)
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_library(MUPARSER_LIB muparser REQUIRED)
+find_path(MUPARSER_INCLUDE muParser.h REQUIRED)
 find_package(benchmark QUIET)
 
 # Same bits on every machine: no fused multiply-add contraction (determinism).
@@ -35,9 +38,13 @@ add_library(afpack_core STATIC
   src/packing/particle_set.cpp src/packing/pack.cpp
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp
   src/mesh/contacts.cpp src/mesh/weld.cpp src/mesh/topology.cpp src/mesh/mesh.cpp src/mesh/mesh_report.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp
+  src/effects/vem.cpp src/effects/effects_common.cpp src/effects/diffusion.cpp
+  src/effects/effective_conductivity.cpp src/effects/registry.cpp
   src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/stats/empty_disc.cpp src/io/outputs.cpp src/io/mesh_exports.cpp)
 target_include_directories(afpack_core PUBLIC include PRIVATE src)
-target_link_libraries(afpack_core PUBLIC CGAL::CGAL Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(afpack_core PUBLIC CGAL::CGAL Threads::Threads nlohmann_json::nlohmann_json
+                      PRIVATE Eigen3::Eigen ${MUPARSER_LIB})
+target_include_directories(afpack_core PRIVATE ${MUPARSER_INCLUDE})
 target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
 # The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
 set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")

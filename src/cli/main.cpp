@@ -13,6 +13,7 @@
 #include "afpack/core/shape.h"
 #include "afpack/io/mesh_exports.h"
 #include "afpack/io/outputs.h"
+#include "afpack/effects/effect.h"
 #include "afpack/mesh/arrangement.h"
 #include "afpack/io/wkt.h"
 #include "afpack/scene/scene.h"
@@ -137,12 +138,30 @@ int cmd_bench_accuracy(int argc, char** argv) {
   return 0;
 }
 
-// The mesh stage: builds the mesh, adds the requested files to the stage and returns
-// the report's "mesh" object.
+// The mesh stage and the effects that run on it: builds the mesh, runs each effect,
+// adds the requested files to the stage (mesh.vtu with the effects' fields) and returns
+// the report's "mesh" object; "effects" and "stages" entries go into `report`.
 nlohmann::ordered_json mesh_stage(const Domain& domain, const Polygon_list& particles, const Mesh_params& mp,
-                                  const std::function<bool(const std::string&)>& wants, Staged_output& stage) {
+                                  const std::function<bool(const std::string&)>& wants, Staged_output& stage,
+                                  const std::vector<std::shared_ptr<const Effect>>& effects,
+                                  const std::vector<int>* shape, const std::vector<std::string>* shape_names,
+                                  nlohmann::ordered_json& report) {
   const Mesh m = build_mesh(domain, particles, mp);
+  report["stages"].push_back({{"name", "mesh"}, {"time_s", m.times.total_s}});
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(mesh_report_json(m, domain));
+  Mesh_fields fields;
+  for (std::size_t i = 0; i < effects.size(); ++i) {
+    const Effect_context ctx{domain, m, shape, shape_names};
+    Effect_result er = effects[i]->run(ctx, wants);
+    nlohmann::ordered_json ej = nlohmann::ordered_json::parse(er.report_json);
+    report["stages"].push_back({{"name", std::string("effects.") + effects[i]->type()}, {"time_s", ej["time_s"]}});
+    const std::string key = effects[i]->type();
+    if (report["effects"].contains(key)) report["effects"][key + "#" + std::to_string(i)] = ej;
+    else report["effects"][key] = ej;
+    for (auto& f : er.files) stage.add(f.first, f.second);
+    for (auto& f : er.fields.point_scalars) fields.point_scalars.push_back(std::move(f));
+    for (auto& f : er.fields.cell_vectors) fields.cell_vectors.push_back(std::move(f));
+  }
   if (wants("arrangement.txt")) {
     std::string text;
     const Arrangement_summary a = mesh_arrangement(m, false, &text);
@@ -151,7 +170,7 @@ nlohmann::ordered_json mesh_stage(const Domain& domain, const Polygon_list& part
                         {"outside_faces", a.outside_faces}, {"build_s", a.build_s}, {"tag_s", a.tag_s}};
     stage.add("arrangement.txt", text);
   }
-  if (wants("mesh.vtu")) stage.add("mesh.vtu", mesh_vtu(m));
+  if (wants("mesh.vtu")) stage.add("mesh.vtu", mesh_vtu(m, &fields));
   if (wants("mesh.off")) stage.add("mesh.off", mesh_off(m));
   if (wants("mesh_veamy.txt")) {
     long close = 0;
@@ -251,6 +270,10 @@ int cmd_pack(int argc, char** argv) {
   r["front_length"] = pk.front_length;  // [particles placed, front nodes] samples
   r["time_s"] = st.time_s;
   r["verify_time_s"] = vr.time_s;
+  // The pipeline: pack -> verify -> (mesh) -> (effects); only what the scene asks runs.
+  r["stages"] = nlohmann::ordered_json::array();
+  r["stages"].push_back({{"name", "pack"}, {"time_s", st.time_s}});
+  r["stages"].push_back({{"name", "verify"}, {"time_s", vr.time_s}});
 
   if (sc.wants("particles.wkt")) stage.add("particles.wkt", wkt);
   if (sc.wants("domain.wkt")) stage.add("domain.wkt", dom_wkt);
@@ -264,7 +287,10 @@ int cmd_pack(int argc, char** argv) {
     Polygon_list pl;
     pl.verts = pk.particles.verts;
     pl.first = pk.particles.first;
-    r["mesh"] = mesh_stage(sc.domain, pl, sc.mesh, [&](const std::string& f) { return sc.wants(f); }, stage);
+    std::vector<int> shape(pk.particles.shape.begin(), pk.particles.shape.end());
+    if (!sc.effects.empty()) r["effects"] = nlohmann::ordered_json::object();
+    r["mesh"] = mesh_stage(sc.domain, pl, sc.mesh, [&](const std::string& f) { return sc.wants(f); }, stage,
+                           sc.effects, &shape, &names, r);
   }
   const std::string report = r.dump(2) + "\n";
   stage.add("report.json", report);
@@ -305,7 +331,10 @@ int cmd_mesh(int argc, char** argv) {
   r["particles_file"] = *p;
   r["particles"] = rings.size();
   r["verify"] = nlohmann::ordered_json::parse(vr.to_json());
-  r["mesh"] = mesh_stage(dom, pl, mp, [](const std::string&) { return true; }, stage);
+  r["stages"] = nlohmann::ordered_json::array();
+  r["stages"].push_back({{"name", "verify"}, {"time_s", vr.time_s}});
+  r["mesh"] = mesh_stage(dom, pl, mp, [](const std::string& f) { return f != "field.svg" && f != "flux.svg"; }, stage, {},
+                         nullptr, nullptr, r);
   stage.add("report.json", r.dump(2) + "\n");
   stage.commit();
   std::cout << r["mesh"].dump(2) << "\n";

@@ -47,14 +47,24 @@ long count_close_points(const Mesh& m, double d) {
 
 }  // namespace
 
-std::string mesh_vtu(const Mesh& m) {
+std::string mesh_vtu(const Mesh& m, const Mesh_fields* fields) {
   std::string s;
   s += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
   s += "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" + std::to_string(m.points.size()) + "\" NumberOfCells=\"" +
        std::to_string(m.cells()) + "\">\n";
   s += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const Vec2& p : m.points) s += format_double(p.x) + " " + format_double(p.y) + " 0\n";
-  s += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  s += "</DataArray>\n</Points>\n";
+  if (fields && !fields->point_scalars.empty()) {
+    s += "<PointData>\n";
+    for (const auto& f : fields->point_scalars) {
+      s += "<DataArray type=\"Float64\" Name=\"" + f.first + "\" format=\"ascii\">\n";
+      for (double v : f.second) s += format_double(v) + "\n";
+      s += "</DataArray>\n";
+    }
+    s += "</PointData>\n";
+  }
+  s += "<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
   for (std::size_t c = 0; c < m.cells(); ++c) {
     for (std::size_t i = 0; i < m.cell_size(c); ++i) s += (i ? " " : "") + std::to_string(m.cell(c)[i]);
     s += "\n";
@@ -69,7 +79,14 @@ std::string mesh_vtu(const Mesh& m) {
   for (std::size_t c = 0; c < m.cells(); ++c) s += std::to_string(c < m.particles ? c : c - m.particles) + "\n";
   s += "</DataArray>\n<DataArray type=\"Float64\" Name=\"area\" format=\"ascii\">\n";
   for (std::size_t c = 0; c < m.cells(); ++c) s += format_double(m.area[c]) + "\n";
-  s += "</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  s += "</DataArray>\n";
+  if (fields)
+    for (const auto& f : fields->cell_vectors) {
+      s += "<DataArray type=\"Float64\" Name=\"" + f.first + "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+      for (const Vec2& v : f.second) s += format_double(v.x) + " " + format_double(v.y) + " 0\n";
+      s += "</DataArray>\n";
+    }
+  s += "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
   return s;
 }
 

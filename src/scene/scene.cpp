@@ -10,83 +10,13 @@
 #include "afpack/core/detmath.h"
 #include "afpack/core/error.h"
 #include "afpack/io/wkt.h"
+#include "afpack/scene/json_fields.h"
 
 namespace afpack {
 
 namespace {
 
 using json = nlohmann::json;
-
-// A JSON object with its path ("particles.size") and the set of keys it may hold.
-class Obj {
- public:
-  Obj(const json& j, std::string path, const std::string& src, std::set<std::string> allowed)
-      : m_j(j), m_path(std::move(path)), m_src(src) {
-    if (!j.is_object()) fail("must be an object");
-    for (auto it = j.begin(); it != j.end(); ++it)
-      if (!allowed.count(it.key()))
-        throw Input_error(m_src + ": " + field(it.key()) + ": unknown field");
-  }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw Input_error(m_src + ": " + (m_path.empty() ? std::string("scene") : m_path) + ": " + what);
-  }
-  std::string field(const std::string& k) const { return m_path.empty() ? k : m_path + "." + k; }
-  bool has(const std::string& k) const { return m_j.contains(k); }
-  const json& raw(const std::string& k) const {
-    if (!has(k)) throw Input_error(m_src + ": " + field(k) + ": missing required field");
-    return m_j.at(k);
-  }
-  double num(const std::string& k) const {
-    const json& v = raw(k);
-    if (!v.is_number()) throw Input_error(m_src + ": " + field(k) + ": must be a number");
-    const double d = v.get<double>();
-    if (!std::isfinite(d)) throw Input_error(m_src + ": " + field(k) + ": must be finite");
-    return d;
-  }
-  double num(const std::string& k, double def) const { return has(k) ? num(k) : def; }
-  double positive(const std::string& k) const {
-    const double d = num(k);
-    if (!(d > 0)) throw Input_error(m_src + ": " + field(k) + ": must be > 0");
-    return d;
-  }
-  double positive(const std::string& k, double def) const { return has(k) ? positive(k) : def; }
-  long integer(const std::string& k, long lo, long hi) const {
-    const json& v = raw(k);
-    if (!v.is_number_integer()) throw Input_error(m_src + ": " + field(k) + ": must be an integer");
-    const long x = v.get<long>();
-    if (x < lo || x > hi)
-      throw Input_error(m_src + ": " + field(k) + ": must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return x;
-  }
-  long integer(const std::string& k, long lo, long hi, long def) const { return has(k) ? integer(k, lo, hi) : def; }
-  std::string str(const std::string& k) const {
-    const json& v = raw(k);
-    if (!v.is_string()) throw Input_error(m_src + ": " + field(k) + ": must be a string");
-    return v.get<std::string>();
-  }
-  std::string str(const std::string& k, const std::string& def) const { return has(k) ? str(k) : def; }
-  bool boolean(const std::string& k, bool def) const {
-    if (!has(k)) return def;
-    if (!raw(k).is_boolean()) throw Input_error(m_src + ": " + field(k) + ": must be true or false");
-    return raw(k).get<bool>();
-  }
-  Vec2 point(const std::string& k) const {
-    const json& v = raw(k);
-    if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
-      throw Input_error(m_src + ": " + field(k) + ": must be [x, y]");
-    const Vec2 p{v[0].get<double>(), v[1].get<double>()};
-    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw Input_error(m_src + ": " + field(k) + ": must be finite");
-    return p;
-  }
-  Vec2 point(const std::string& k, Vec2 def) const { return has(k) ? point(k) : def; }
-  Obj sub(const std::string& k, std::set<std::string> allowed) const { return Obj(raw(k), field(k), m_src, std::move(allowed)); }
-  const std::string& src() const { return m_src; }
-
- private:
-  const json& m_j;
-  std::string m_path;
-  const std::string& m_src;
-};
 
 // Runs f, prefixing an Input_error from a shape or primitive maker (which knows no
 // field names) with the scene file and the field path.
@@ -316,7 +246,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   Scene sc;
   sc.path = source;
   Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
-                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh"});
+                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh", "effects"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");
@@ -417,6 +347,14 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
       sc.outputs.push_back(name);
     }
   }
+  if (o.has("effects")) {
+    const json& es = o.raw("effects");
+    if (!es.is_array()) o.fail("effects: must be a list of {\"type\": ...} objects");
+    std::vector<std::string> shape_names;
+    for (const auto& sh : p.particles.shapes) shape_names.push_back(sh.name);
+    for (std::size_t i = 0; i < es.size(); ++i)
+      sc.effects.push_back(parse_effect(es[i], "effects[" + std::to_string(i) + "]", source, shape_names));
+  }
   sc.mesh.kernel = p.kernel;
   if (o.has("mesh")) {
     Obj mo = o.sub("mesh", {"weld_tolerance"});
@@ -430,7 +368,8 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
 const std::vector<std::string>& output_names() {
   static const std::vector<std::string> v = {"particles.wkt", "particles.csv", "domain.wkt",   "packing.svg",
                                              "mesh",          "arrangement.txt", "mesh.vtu",   "mesh.off",
-                                             "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv", "mesh.svg"};
+                                             "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv", "mesh.svg",
+                                             "field.svg", "flux.svg"};
   return v;
 }
 const std::vector<std::string>& mesh_output_names() {
@@ -446,6 +385,7 @@ bool Scene::wants(const std::string& file) const {
   return false;
 }
 bool Scene::wants_mesh() const {
+  if (!effects.empty()) return true;  // every effect runs on the mesh
   for (const auto& f : mesh_output_names())
     if (wants(f)) return true;
   return false;

@@ -41,6 +41,22 @@ check no-fit 2 "its inradius is 0.5, the smallest particle's inradius is 1.73" "
 [ ! -e "$tmp/nofit" ] || { echo "FAIL: no-fit wrote $tmp/nofit"; fail=1; }
 # verify reports the largest empty disc.
 check verify-led 0 '"largest_empty_disc": {"radius": ' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt"
+# The pipeline runs only what is asked: a plain scene has the stages pack and verify only.
+stages="$(python3 -c 'import json,sys; print(",".join(s["name"] for s in json.load(open(sys.argv[1]))["stages"]))' "$tmp/o/report.json")"
+[ "$stages" = "pack,verify" ] || { echo "FAIL: plain pack ran stages $stages"; fail=1; }
+# Effects: Torres's diffusion example runs mesh, diffusion, effective_conductivity and
+# writes its pictures and mesh.vtu with u and flux, byte-identical on a second run.
+check torres 0 '"k_eff"' "$bin" pack "$data/torres/diffusion.json" --out "$tmp/td"
+stages="$(python3 -c 'import json,sys; print(",".join(s["name"] for s in json.load(open(sys.argv[1]))["stages"]))' "$tmp/td/report.json")"
+[ "$stages" = "pack,verify,mesh,effects.diffusion,effects.effective_conductivity" ] || { echo "FAIL: torres stages $stages"; fail=1; }
+for f in field.svg flux.svg mesh.vtu; do [ -s "$tmp/td/$f" ] || { echo "FAIL: torres: missing $f"; fail=1; }; done
+grep -q 'Name="u"' "$tmp/td/mesh.vtu" && grep -q 'Name="flux"' "$tmp/td/mesh.vtu" || { echo "FAIL: mesh.vtu lacks u or flux"; fail=1; }
+"$bin" pack "$data/torres/diffusion.json" --out "$tmp/td2" > /dev/null 2>&1
+cmp -s "$tmp/td/mesh.vtu" "$tmp/td2/mesh.vtu" || { echo "FAIL: mesh.vtu differs between two identical runs"; fail=1; }
+sed 's|"source": "32\*y\*(1-y)+32\*x\*(1-x)"|"source": "32*y*(1-"|' "$data/torres/diffusion.json" > "$tmp/badsrc.json"
+check bad-source 2 'effects\[0\].source: cannot parse' "$bin" pack "$tmp/badsrc.json" --out "$tmp/bs"
+sed 's|"type": "effective_conductivity"|"type": "conduction"|' "$data/torres/diffusion.json" > "$tmp/badeff.json"
+check bad-effect 2 "effects\[1\].type: unknown effect 'conduction'" "$bin" pack "$tmp/badeff.json" --out "$tmp/be"
 # A plain scene writes no mesh file and its report has no "mesh" object.
 for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv; do
   [ ! -e "$tmp/o/$f" ] || { echo "FAIL: plain pack wrote $f"; fail=1; }

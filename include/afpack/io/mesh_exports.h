@@ -7,8 +7,9 @@
 
 namespace afpack {
 
-/// VTK_POLYGON cells with cell data kind (0 particle, 1 void), id and area.
-std::string mesh_vtu(const Mesh& m);
+/// VTK_POLYGON cells with cell data kind (0 particle, 1 void), id and area, plus the
+/// effects' fields (point scalars, cell vectors) if given.
+std::string mesh_vtu(const Mesh& m, const Mesh_fields* fields = nullptr);
 /// OFF: every cell as a face (z = 0).
 std::string mesh_off(const Mesh& m);
 /// Veamy: point count, "x y" lines, cell count, "nv i1 ... inv" lines (1-based, CCW).

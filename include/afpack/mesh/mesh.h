@@ -70,6 +70,12 @@ struct Mesh {
   const std::uint32_t* cell(std::size_t c) const { return cell_verts.data() + cell_first[c]; }
 };
 
+/// Fields computed on a mesh (by effects), written to mesh.vtu as point and cell data.
+struct Mesh_fields {
+  std::vector<std::pair<std::string, std::vector<double>>> point_scalars;
+  std::vector<std::pair<std::string, std::vector<Vec2>>> cell_vectors;
+};
+
 /// Meshes a packing of convex particles in a validated domain. The particles must not
 /// overlap (certify first). Throws Input_error when a contact cannot be welded into a
 /// valid mesh and cannot be left open either (it touches exactly), naming the pair.

@@ -5,8 +5,10 @@
 #include <string>
 
 #include "afpack/domain/domain.h"
+#include <memory>
 #include <vector>
 
+#include "afpack/effects/effect.h"
 #include "afpack/mesh/mesh.h"
 #include "afpack/packing/packing.h"
 
@@ -20,8 +22,10 @@ struct Scene {
   /// "outputs": the files to write besides report.json; "mesh" stands for every mesh
   /// file. Default: particles.wkt, particles.csv, domain.wkt, packing.svg.
   std::vector<std::string> outputs;
+  /// "effects": what to simulate on the medium, in order (each needs the mesh).
+  std::vector<std::shared_ptr<const Effect>> effects;
   bool wants(const std::string& file) const;
-  bool wants_mesh() const;  ///< any mesh file: the mesh stage must run
+  bool wants_mesh() const;  ///< a mesh file or an effect: the mesh stage must run
 };
 
 /// Every name "outputs" accepts, in writing order.

@@ -1,0 +1,174 @@
+#include "afpack/effects/vem.h"
+
+#include <Eigen/Dense>
+#include <Eigen/IterativeLinearSolvers>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <chrono>
+#include <cmath>
+
+#include "afpack/core/error.h"
+
+namespace afpack {
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Strang-Fix / Dunavant degree-4 rule on the reference triangle: barycentrics, weight.
+struct Qp {
+  double a, b, w;
+};
+const Qp quad6[6] = {{0.445948490915965, 0.445948490915965, 0.223381589678011},
+                     {0.445948490915965, 0.108103018168070, 0.223381589678011},
+                     {0.108103018168070, 0.445948490915965, 0.223381589678011},
+                     {0.091576213509771, 0.091576213509771, 0.109951743655322},
+                     {0.091576213509771, 0.816847572980459, 0.109951743655322},
+                     {0.816847572980459, 0.091576213509771, 0.109951743655322}};
+
+// The cell's local element: centre, diameter, Pi* (3 x n) and the vertices.
+struct Element {
+  Vec2 c;
+  double h = 0;
+  Eigen::MatrixXd pis;  // Pi* in the scaled monomials {1, (x - cx)/h, (y - cy)/h}
+  std::vector<Vec2> v;
+};
+
+Element element(const Mesh& m, std::size_t cell) {
+  Element e;
+  const std::size_t n = m.cell_size(cell);
+  e.v.resize(n);
+  for (std::size_t i = 0; i < n; ++i) e.v[i] = m.points[m.cell(cell)[i]], e.c = e.c + e.v[i];
+  e.c = (1.0 / static_cast<double>(n)) * e.c;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) e.h = std::max(e.h, norm(e.v[i] - e.v[j]));
+  if (!(m.area[cell] > 0) || !(e.h > 0))
+    throw Input_error("mesh: cell " + std::to_string(cell) + " (" + (m.kind[cell] == Mesh::particle ? "particle " + std::to_string(cell) : "void " + std::to_string(cell - m.particles)) +
+                      ") has zero area: the diffusion problem cannot be solved on it");
+  Eigen::MatrixXd D(n, 3), B(3, n);
+  for (std::size_t i = 0; i < n; ++i) {
+    D(i, 0) = 1, D(i, 1) = (e.v[i].x - e.c.x) / e.h, D(i, 2) = (e.v[i].y - e.c.y) / e.h;
+    const Vec2 next = e.v[(i + 1) % n], prev = e.v[(i + n - 1) % n];
+    B(0, i) = 1.0 / static_cast<double>(n);
+    B(1, i) = (next.y - prev.y) / (2 * e.h);  // boundary integral of phi_i grad m (Sutton Eq. 14)
+    B(2, i) = (prev.x - next.x) / (2 * e.h);
+  }
+  const Eigen::Matrix3d G = B * D;
+  e.pis = G.partialPivLu().solve(B);
+  return e;
+}
+
+// Calls q(x, y, weight) for the quadrature points of the cell's signed fan from its
+// centre (a signed decomposition: exact integration for any simple polygon).
+template <class F>
+void for_quadrature(const Element& e, F&& q) {
+  const std::size_t n = e.v.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 a = e.c, b = e.v[i], c = e.v[(i + 1) % n];
+    const double area = 0.5 * cross(b - a, c - a);
+    for (const Qp& p : quad6) {
+      const double l0 = 1 - p.a - p.b;
+      q(l0 * a.x + p.a * b.x + p.b * c.x, l0 * a.y + p.a * b.y + p.b * c.y, p.w * area);
+    }
+  }
+}
+
+}  // namespace
+
+Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Vem_solution s;
+  const std::size_t np = m.points.size();
+  std::vector<long> dof(np, -1);
+  for (std::size_t i = 0; i < np; ++i)
+    if (!p.fixed[i]) dof[i] = s.unknowns++;
+  if (s.unknowns == static_cast<long>(np)) throw Input_error("diffusion: no Dirichlet node: the problem has no unique solution");
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(m.cell_verts.size() * 8);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(s.unknowns);
+  s.grad.resize(m.cells());
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    const Element e = element(m, c);
+    const std::size_t n = e.v.size();
+    Eigen::MatrixXd D(n, 3);
+    for (std::size_t i = 0; i < n; ++i) D(i, 0) = 1, D(i, 1) = (e.v[i].x - e.c.x) / e.h, D(i, 2) = (e.v[i].y - e.c.y) / e.h;
+    Eigen::Matrix3d Gt = Eigen::Matrix3d::Zero();
+    // G~ = G with its first row zeroed: the gradient part of G, (grad m_a, grad m_b) |E| / h^2.
+    Gt(1, 1) = Gt(2, 2) = m.area[c] / (e.h * e.h);
+    const Eigen::MatrixXd Pi = D * e.pis;
+    const Eigen::MatrixXd IP = Eigen::MatrixXd::Identity(n, n) - Pi;
+    const Eigen::MatrixXd K = p.k[c] * (e.pis.transpose() * Gt * e.pis + IP.transpose() * IP);
+    Eigen::VectorXd load = Eigen::VectorXd::Zero(n);
+    if (p.f)
+      for_quadrature(e, [&](double x, double y, double w) {
+        const double fx = p.f(x, y) * w, mx = (x - e.c.x) / e.h, my = (y - e.c.y) / e.h;
+        for (std::size_t i = 0; i < n; ++i) load[i] += fx * (e.pis(0, i) + e.pis(1, i) * mx + e.pis(2, i) * my);
+      });
+    const std::uint32_t* ids = m.cell(c);
+    for (std::size_t i = 0; i < n; ++i) {
+      const long r = dof[ids[i]];
+      if (r < 0) continue;
+      b[r] += load[i];
+      for (std::size_t j = 0; j < n; ++j) {
+        const long q = dof[ids[j]];
+        if (q >= 0) trip.emplace_back(r, q, K(i, j));
+        else b[r] -= K(i, j) * p.g[ids[j]];
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> A(s.unknowns, s.unknowns);
+  A.setFromTriplets(trip.begin(), trip.end());
+  std::vector<Eigen::Triplet<double>>().swap(trip);
+  s.nonzeros = A.nonZeros();
+  s.assembly_s = seconds_since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
+  Eigen::VectorXd x;
+  if (s.unknowns <= direct_limit) {
+    s.solver = "SimplicialLDLT";
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
+    if (ldlt.info() != Eigen::Success) throw Input_error("diffusion: the stiffness matrix is not positive definite");
+    x = ldlt.solve(b);
+  } else {
+    s.solver = "ConjugateGradient+IncompleteCholesky";
+    Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;
+    cg.setTolerance(1e-12);
+    cg.compute(A);
+    x = cg.solve(b);
+  }
+  s.solve_s = seconds_since(t1);
+  const double bn = b.norm();
+  s.residual = bn > 0 ? (A * x - b).norm() / bn : (A * x - b).norm();
+  s.u.resize(np);
+  for (std::size_t i = 0; i < np; ++i) s.u[i] = dof[i] >= 0 ? x[dof[i]] : p.g[i];
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    const Element e = element(m, c);
+    Eigen::VectorXd ue(e.v.size());
+    for (std::size_t i = 0; i < e.v.size(); ++i) ue[i] = s.u[m.cell(c)[i]];
+    const Eigen::Vector3d a = e.pis * ue;
+    s.grad[c] = {a[1] / e.h, a[2] / e.h};
+  }
+  return s;
+}
+
+void vem_errors(const Mesh& m, const Vem_solution& s, const std::function<double(double, double)>& u,
+                const std::function<Vec2(double, double)>& grad_u, double& l2, double& h1) {
+  double e0 = 0, e1 = 0;
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    const Element e = element(m, c);
+    Eigen::VectorXd ue(e.v.size());
+    for (std::size_t i = 0; i < e.v.size(); ++i) ue[i] = s.u[m.cell(c)[i]];
+    const Eigen::Vector3d a = e.pis * ue;
+    for_quadrature(e, [&](double x, double y, double w) {
+      const double ph = a[0] + a[1] * (x - e.c.x) / e.h + a[2] * (y - e.c.y) / e.h;
+      const Vec2 gu = grad_u(x, y), gh{a[1] / e.h, a[2] / e.h};
+      e0 += w * (u(x, y) - ph) * (u(x, y) - ph);
+      e1 += w * norm2(gu - gh);
+    });
+  }
+  l2 = std::sqrt(std::max(0.0, e0));
+  h1 = std::sqrt(std::max(0.0, e1));
+}
+
+}  // namespace afpack

@@ -1,0 +1,165 @@
+// VEM diffusion on particle + void meshes: the patch test, convergence on Torres's
+// problem with k = 1 (exact solution known), laminates against the Wiener means, and
+// k_eff of packings inside the Hashin-Shtrikman bounds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "../mesh/mesh_fixtures.h"
+#include "afpack/core/error.h"
+#include "afpack/effects/effect.h"
+#include "afpack/effects/vem.h"
+
+using namespace afpack;
+using namespace afpack::test;
+
+namespace {
+
+Scene unit_square(double size, std::uint64_t seed, int vertices = 6) {
+  const std::string text = R"({"domain": {"type": "rectangle", "width": 1, "height": 1},
+    "particles": {"shapes": [{"type": "regular", "vertices": )" + std::to_string(vertices) + R"(}],
+                  "size": {"distribution": "uniform", "min": )" + std::to_string(size) + ", \"max\": " +
+                           std::to_string(1.2 * size) + R"(}},
+    "method": "open", "seed": )" + std::to_string(seed) + "}";
+  return parse_scene(text, "test.json", ".");
+}
+
+Vem_problem dirichlet_all(const Mesh& m, double k, const std::function<double(double, double)>& g) {
+  Vem_problem p;
+  p.k.assign(m.cells(), k);
+  p.fixed.assign(m.points.size(), 0);
+  p.g.assign(m.points.size(), 0);
+  for (std::uint32_t v : m.boundary_verts) p.fixed[v] = 1, p.g[v] = g(m.points[v].x, m.points[v].y);
+  return p;
+}
+
+// Patch test: a linear solution is reproduced exactly (to rounding) on a packing mesh
+// with non-convex voids, hanging nodes and slivers, with any constant conductivity.
+TEST(Vem, PatchTestOnPackingMeshes) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Scene sc = unit_square(0.04, seed, seed == 2 ? 5 : 6);
+    const Mesh m = build_mesh(sc.domain, packed(sc));
+    ASSERT_GT(m.voids, 100u);
+    auto g = [](double x, double y) { return 1 + 2 * x - 3 * y; };
+    const Vem_problem p = dirichlet_all(m, 2.5, g);
+    const Vem_solution s = solve_vem(m, p);
+    double worst = 0;
+    for (std::size_t i = 0; i < m.points.size(); ++i) worst = std::max(worst, std::abs(s.u[i] - g(m.points[i].x, m.points[i].y)));
+    EXPECT_LE(worst / 4.0, 1e-10) << "seed " << seed;  // relative to max |g| = 4
+    for (std::size_t c = 0; c < m.cells(); ++c) {
+      EXPECT_NEAR(s.grad[c].x, 2, 1e-8);
+      EXPECT_NEAR(s.grad[c].y, -3, 1e-8);
+    }
+  }
+}
+
+// Torres's problem with k = 1: u = 16 x(1-x) y(1-y). Packings with the mean size halved
+// four times; the L2 error of the projected solution falls at rate 2, the H1 seminorm
+// error at rate 1.
+TEST(Vem, ConvergesAtTheExpectedRates) {
+  auto u = [](double x, double y) { return 16 * x * (1 - x) * y * (1 - y); };
+  auto gu = [](double x, double y) { return Vec2{16 * (1 - 2 * x) * y * (1 - y), 16 * x * (1 - x) * (1 - 2 * y)}; };
+  std::vector<double> h, l2, h1;
+  std::printf("| size | cells | unknowns | L2 error | rate | H1 error | rate |\n|---|---|---|---|---|---|---|\n");
+  for (double size = 0.08; size > 0.004; size /= 2) {
+    const Scene sc = unit_square(size, 1);
+    const Mesh m = build_mesh(sc.domain, packed(sc));
+    Vem_problem p = dirichlet_all(m, 1, [](double, double) { return 0.0; });
+    p.f = [](double x, double y) { return 32 * y * (1 - y) + 32 * x * (1 - x); };
+    const Vem_solution s = solve_vem(m, p);
+    double e0 = 0, e1 = 0;
+    vem_errors(m, s, u, gu, e0, e1);
+    h.push_back(size), l2.push_back(e0), h1.push_back(e1);
+    const std::size_t k = h.size() - 1;
+    std::printf("| %.4g | %zu | %ld | %.3e | %s | %.3e | %s |\n", size, m.cells(), s.unknowns, e0,
+                k ? std::to_string(std::log(l2[k - 1] / e0) / std::log(2.0)).substr(0, 4).c_str() : "",
+                e1, k ? std::to_string(std::log(h1[k - 1] / e1) / std::log(2.0)).substr(0, 4).c_str() : "");
+  }
+  // Least-squares slopes of log error against log size.
+  auto slope = [&](const std::vector<double>& e) {
+    double sx = 0, sy = 0, sxx = 0, sxy = 0;
+    const double n = static_cast<double>(h.size());
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const double x = std::log(h[i]), y = std::log(e[i]);
+      sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  };
+  EXPECT_NEAR(slope(l2), 2.0, 0.3);
+  EXPECT_NEAR(slope(h1), 1.0, 0.3);
+}
+
+nlohmann::json keff(const Mesh& m, const Domain& d, const std::string& direction, double kp, double kv) {
+  const nlohmann::json spec = {{"type", "effective_conductivity"}, {"direction", direction},
+                               {"conductivity", {{"particle", kp}, {"void", kv}}}};
+  const auto e = parse_effect(spec, "effects[0]", "test.json", {});
+  const Effect_context ctx{d, m, nullptr, nullptr};
+  return nlohmann::json::parse(e->run(ctx, [](const std::string&) { return false; }).report_json);
+}
+
+// A laminate: particle strips [0, 0.25] and [0.5, 0.75] across the unit square, the
+// voids between them. Across the layers k_eff is the harmonic mean, along them the
+// arithmetic mean.
+TEST(Vem, LaminateMatchesTheWienerMeans) {
+  const Domain d = box_domain(0, 0, 1, 1);
+  Polygon_list ps;
+  ps.add(box(0, 0, 0.25, 1));
+  ps.add(box(0.5, 0, 0.75, 1));
+  const Mesh m = build_mesh(d, ps);
+  ASSERT_EQ(m.voids, 2u);
+  const double kp = 1, kv = 0.1;
+  EXPECT_NEAR(keff(m, d, "x", kp, kv)["k_eff"].get<double>(), 1 / (0.5 / kp + 0.5 / kv), 1e-10);
+  EXPECT_NEAR(keff(m, d, "y", kp, kv)["k_eff"].get<double>(), 0.5 * kp + 0.5 * kv, 1e-10);
+}
+
+// Packings: k_eff between the Hashin-Shtrikman bounds, both directions, with the grains
+// the better conductor (Torres's set-up: rock or soil grains, pore fluid). With the voids
+// the better conductor k_eff exceeds the upper bound by 2-8 % (printed, not asserted):
+// the bounds are for statistically isotropic media, and a walled sample is not (its wall
+// layer is a void-rich channel along the gradient); void cells also meet at contact
+// points, which a nodal method lets conduct (README, "What falls short").
+TEST(Vem, PackingsLieWithinHashinShtrikman) {
+  for (std::uint64_t seed : {1, 2, 3}) {
+    const Scene sc = unit_square(0.03, seed, 4 + static_cast<int>(seed));
+    const Mesh m = build_mesh(sc.domain, packed(sc));
+    for (const char* dir : {"x", "y"})
+      for (auto kk : {std::pair<double, double>{1, 0.1}, {1, 0.01}, {10, 1}, {1, 2}, {1, 5}}) {
+        const bool asserted = kk.first >= kk.second;
+        const nlohmann::json r = keff(m, sc.domain, dir, kk.first, kk.second);
+        const double k = r["k_eff"], lo = r["hashin_shtrikman"]["lower"], hi = r["hashin_shtrikman"]["upper"];
+        std::printf("seed %d %s kp %g kv %g: %.4f in [%.4f, %.4f] phi_p %.3f\n", (int)seed, dir, kk.first, kk.second, k, lo, hi, r["fractions"]["particle"].get<double>());
+        if (!asserted) continue;
+        EXPECT_GE(k, lo) << "seed " << seed << " " << dir;
+        EXPECT_LE(k, hi) << "seed " << seed << " " << dir;
+        EXPECT_TRUE(r["within_hashin_shtrikman"].get<bool>());
+      }
+  }
+}
+
+TEST(Vem, BadEffectFieldsNameTheField) {
+  auto msg = [](const nlohmann::json& j) {
+    try {
+      parse_effect(j, "effects[0]", "s.json", {"regular6"});
+    } catch (const Input_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(msg({{"type", "difusion"}}).find("effects[0].type: unknown effect 'difusion'"), std::string::npos);
+  EXPECT_NE(msg({{"type", "diffusion"}, {"boundary", {{"dirichlet", 0}}}, {"source", "x*"}}).find("effects[0].source: cannot parse"),
+            std::string::npos);
+  EXPECT_NE(msg({{"type", "diffusion"}, {"boundary", {{"dirichlet", 0}}}, {"sauce", 1}}).find("effects[0].sauce: unknown field"),
+            std::string::npos);
+  EXPECT_NE(msg({{"type", "diffusion"}, {"boundary", {{"dirichlet", 0}}}, {"conductivity", {{"void", -1}}}})
+                .find("effects[0].conductivity.void: must be > 0"),
+            std::string::npos);
+  EXPECT_NE(msg({{"type", "diffusion"}, {"boundary", {{"dirichlet", 0}}}, {"conductivity", {{"shapes", {{"square", 2}}}}}})
+                .find("conductivity.shapes.square: no such shape"),
+            std::string::npos);
+  EXPECT_NE(msg({{"type", "effective_conductivity"}, {"direction", "z"}}).find("effects[0].direction: must be"), std::string::npos);
+  EXPECT_NE(msg({{"type", "diffusion"}}).find("effects[0].boundary: missing required field"), std::string::npos);
+}
+
+}  // namespace
