@@ -19,6 +19,9 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_library(MUPARSER_LIB muparser REQUIRED)
 find_path(MUPARSER_INCLUDE muParser.h REQUIRED)
+# CHOLMOD (libsuitesparse-dev) for the VEM solve, through Eigen's CholmodSupport.
+find_library(CHOLMOD_LIB cholmod)
+find_path(CHOLMOD_INCLUDE cholmod.h PATH_SUFFIXES suitesparse)
 find_package(benchmark QUIET)
 
 # Same bits on every machine: no fused multiply-add contraction (determinism).
@@ -45,6 +48,11 @@ target_include_directories(afpack_core PUBLIC include PRIVATE src)
 target_link_libraries(afpack_core PUBLIC CGAL::CGAL Threads::Threads nlohmann_json::nlohmann_json
                       PRIVATE Eigen3::Eigen ${MUPARSER_LIB})
 target_include_directories(afpack_core PRIVATE ${MUPARSER_INCLUDE})
+if(CHOLMOD_LIB AND CHOLMOD_INCLUDE)
+  target_include_directories(afpack_core PRIVATE ${CHOLMOD_INCLUDE})
+  target_link_libraries(afpack_core PRIVATE ${CHOLMOD_LIB})
+  set_source_files_properties(src/effects/vem.cpp PROPERTIES COMPILE_DEFINITIONS AFPACK_HAVE_CHOLMOD)
+endif()
 target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
 # The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
 set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "afpack/mesh/arrangement.h"
+#include "afpack/core/memory.h"
 #include "afpack/mesh/mesh.h"
 #include "afpack/packing/packing.h"
 
@@ -34,6 +35,7 @@ void reset_peak() { std::ofstream("/proc/self/clear_refs") << "5"; }
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory();  // as the CLI does
   std::vector<long> ns;
   long no_sweep_above = 2000000;
   for (int i = 1; i < argc; ++i) {

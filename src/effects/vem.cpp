@@ -4,7 +4,11 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#ifdef AFPACK_HAVE_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "afpack/core/error.h"
@@ -85,11 +89,48 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
   for (std::size_t i = 0; i < np; ++i)
     if (!p.fixed[i]) dof[i] = s.unknowns++;
   if (s.unknowns == static_cast<long>(np)) throw Input_error("diffusion: no Dirichlet node: the problem has no unique solution");
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(m.cell_verts.size() * 8);
+  // The sparsity pattern first, from the cells around each free node (no triplet list:
+  // at 7e5 unknowns that list was 2e7 entries and a third of the assembly time).
+  const std::size_t nc = m.cells();
+  std::vector<std::uint32_t> cell_first(np + 1, 0), cells_of;
+  for (std::uint32_t v : m.cell_verts) ++cell_first[v + 1];
+  for (std::size_t i = 0; i < np; ++i) cell_first[i + 1] += cell_first[i];
+  cells_of.resize(m.cell_verts.size());
+  {
+    std::vector<std::uint32_t> fill(cell_first.begin(), cell_first.end() - 1);
+    for (std::size_t c = 0; c < nc; ++c)
+      for (std::size_t i = 0; i < m.cell_size(c); ++i) cells_of[fill[m.cell(c)[i]]++] = static_cast<std::uint32_t>(c);
+  }
+  Eigen::SparseMatrix<double> A(s.unknowns, s.unknowns);  // column-major; symmetric, so rows = columns
+  {
+    std::vector<int> outer(static_cast<std::size_t>(s.unknowns) + 1, 0), inner;
+    std::vector<int> row;
+    for (std::size_t i = 0; i < np; ++i) {
+      if (dof[i] < 0) continue;
+      row.clear();
+      for (std::uint32_t k = cell_first[i]; k < cell_first[i + 1]; ++k) {
+        const std::uint32_t c = cells_of[k];
+        for (std::size_t j = 0; j < m.cell_size(c); ++j)
+          if (dof[m.cell(c)[j]] >= 0) row.push_back(static_cast<int>(dof[m.cell(c)[j]]));
+      }
+      std::sort(row.begin(), row.end());
+      row.erase(std::unique(row.begin(), row.end()), row.end());
+      inner.insert(inner.end(), row.begin(), row.end());
+      outer[dof[i] + 1] = static_cast<int>(inner.size());
+    }
+    A.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), A.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), A.innerIndexPtr());
+    std::fill(A.valuePtr(), A.valuePtr() + inner.size(), 0.0);
+  }
+  auto entry = [&](long r, long q) -> double& {  // column r, row q
+    const int* b = A.innerIndexPtr() + A.outerIndexPtr()[r];
+    const int* e = A.innerIndexPtr() + A.outerIndexPtr()[r + 1];
+    return A.valuePtr()[std::lower_bound(b, e, static_cast<int>(q)) - A.innerIndexPtr()];
+  };
   Eigen::VectorXd b = Eigen::VectorXd::Zero(s.unknowns);
-  s.grad.resize(m.cells());
-  for (std::size_t c = 0; c < m.cells(); ++c) {
+  s.grad.resize(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
     const Element e = element(m, c);
     const std::size_t n = e.v.size();
     Eigen::MatrixXd D(n, 3);
@@ -113,23 +154,35 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
       b[r] += load[i];
       for (std::size_t j = 0; j < n; ++j) {
         const long q = dof[ids[j]];
-        if (q >= 0) trip.emplace_back(r, q, K(i, j));
+        if (q >= 0) entry(r, q) += K(i, j);
         else b[r] -= K(i, j) * p.g[ids[j]];
       }
     }
   }
-  Eigen::SparseMatrix<double> A(s.unknowns, s.unknowns);
-  A.setFromTriplets(trip.begin(), trip.end());
-  std::vector<Eigen::Triplet<double>>().swap(trip);
   s.nonzeros = A.nonZeros();
   s.assembly_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
-  Eigen::VectorXd x;
-  if (s.unknowns <= direct_limit) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.unknowns);
+  if (s.unknowns == 0) {
+    s.solver = "none (every node fixed)";
+  } else if (s.unknowns <= direct_limit) {
+#ifdef AFPACK_HAVE_CHOLMOD
+    // Supernodal Cholesky: 20x faster than SimplicialLDLT at 7e5 unknowns (README).
+    s.solver = "CHOLMOD supernodal LLT";
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> llt;
+    // AMD only: CHOLMOD's default also tries METIS when AMD's fill looks high, which on
+    // these meshes cost 8 s of analysis at 7e5 unknowns to save 1.5 s of factorisation.
+    llt.cholmod().nmethods = 1;
+    llt.cholmod().method[0].ordering = CHOLMOD_AMD;
+    llt.compute(A);
+    if (llt.info() != Eigen::Success) throw Input_error("diffusion: the stiffness matrix is not positive definite");
+    x = llt.solve(b);
+#else
     s.solver = "SimplicialLDLT";
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(A);
     if (ldlt.info() != Eigen::Success) throw Input_error("diffusion: the stiffness matrix is not positive definite");
     x = ldlt.solve(b);
+#endif
   } else {
     s.solver = "ConjugateGradient+IncompleteCholesky";
     Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper, Eigen::IncompleteCholesky<double>> cg;

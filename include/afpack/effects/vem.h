@@ -21,7 +21,7 @@ struct Vem_solution {
   std::vector<double> u;     ///< per point
   std::vector<Vec2> grad;    ///< per cell: the projection Pi-nabla of grad u (constant)
   long unknowns = 0, nonzeros = 0;
-  std::string solver;        ///< "SimplicialLDLT" or "ConjugateGradient+IncompleteCholesky"
+  std::string solver;        ///< "CHOLMOD supernodal LLT" (or "SimplicialLDLT" without CHOLMOD), or "ConjugateGradient+IncompleteCholesky"
   double residual = 0;       ///< |A u - b| / |b| on the free nodes
   double assembly_s = 0, solve_s = 0;
 };
