@@ -16,23 +16,13 @@
 
 #include "afpack/mesh/arrangement.h"
 #include "afpack/core/memory.h"
+#include "bench_common.h"
 #include "afpack/mesh/mesh.h"
 #include "afpack/packing/packing.h"
 
 using namespace afpack;
 
-namespace {
-
-long status_kb(const char* key) {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind(key, 0) == 0) return std::atol(line.c_str() + std::strlen(key));
-  return -1;
-}
-void reset_peak() { std::ofstream("/proc/self/clear_refs") << "5"; }
-
-}  // namespace
+using namespace afpack::bench;
 
 int main(int argc, char** argv) {
   keep_freed_memory();  // as the CLI does
@@ -49,18 +39,7 @@ int main(int argc, char** argv) {
   for (long n : ns) {
     const double side = std::sqrt(static_cast<double>(n) / 0.2469);  // hexagons per area, measured
     Domain d;
-    d.regions.push_back({{{0, 0}, {side, 0}, {side, side}, {0, side}}, {}});
-    d.validate("bench");
-    Pack_params p;
-    Shape_spec hex;
-    hex.name = "regular6";
-    hex.ref = make_regular(6);
-    p.particles.shapes.push_back(hex);
-    p.particles.size = Distribution::uniform(1.0, 1.2);
-    p.particles.rotation = Distribution::uniform(0, 360);
-    p.method = "open";
-    p.max_particles = n;
-    const Packing pk = pack(d, p);
+    const Packing pk = pack_hexagons(side, 1.0, n, d);
     Polygon_list pl;
     pl.verts = pk.particles.verts;
     pl.first = pk.particles.first;

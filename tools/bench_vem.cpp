@@ -13,22 +13,13 @@
 
 #include "afpack/effects/vem.h"
 #include "afpack/core/memory.h"
+#include "bench_common.h"
 #include "afpack/mesh/mesh.h"
 #include "afpack/packing/packing.h"
 
 using namespace afpack;
 
-namespace {
-
-long status_kb(const char* key) {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind(key, 0) == 0) return std::atol(line.c_str() + std::strlen(key));
-  return -1;
-}
-
-}  // namespace
+using namespace afpack::bench;
 
 int main(int argc, char** argv) {
   keep_freed_memory();  // as the CLI does
@@ -45,17 +36,7 @@ int main(int argc, char** argv) {
     // Size so that about n hexagons fill the unit square (0.2469 per unit area at size 1).
     const double size = std::sqrt(0.2469 / static_cast<double>(n)) * 1.1 / 1.2;
     Domain d;
-    d.regions.push_back({{{0, 0}, {1, 0}, {1, 1}, {0, 1}}, {}});
-    d.validate("bench");
-    Pack_params p;
-    Shape_spec hex;
-    hex.name = "regular6";
-    hex.ref = make_regular(6);
-    p.particles.shapes.push_back(hex);
-    p.particles.size = Distribution::uniform(size, 1.2 * size);
-    p.method = "open";
-    p.max_particles = 10 * n;
-    const Packing pk = pack(d, p);
+    const Packing pk = pack_hexagons(1.0, size, 10 * n, d);
     Polygon_list pl;
     pl.verts = pk.particles.verts;
     pl.first = pk.particles.first;
