@@ -117,9 +117,9 @@ TEST(Vem, LaminateMatchesTheWienerMeans) {
 // Packings: k_eff between the Hashin-Shtrikman bounds, both directions, with the grains
 // the better conductor (Torres's set-up: rock or soil grains, pore fluid). With the voids
 // the better conductor k_eff exceeds the upper bound by 2-8 % (printed, not asserted):
-// the bounds are for statistically isotropic media, and a walled sample is not (its wall
-// layer is a void-rich channel along the gradient); void cells also meet at contact
-// points, which a nodal method lets conduct (README, "What falls short").
+// void cells on either side of a contact share its vertex, and a nodal method lets them
+// exchange flux there, so the isolated voids act as connected (README, "What falls
+// short"; the excess does not fall with the particle size, so it is not the walls).
 TEST(Vem, PackingsLieWithinHashinShtrikman) {
   for (std::uint64_t seed : {1, 2, 3}) {
     const Scene sc = unit_square(0.03, seed, 4 + static_cast<int>(seed));
