@@ -1,5 +1,7 @@
 // afpack command-line entry point: `pack` and `verify`. Exit codes: 0 success (and,
 // for verify, certified), 1 violations found, 2 bad input.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -20,6 +22,7 @@
 #include "afpack/stats/boundary_gap.h"
 #include "afpack/verify/verify.h"
 #include "afpack/stats/empty_disc.h"
+#include "afpack/stats/packing_stats.h"
 
 using namespace afpack;
 
@@ -30,10 +33,10 @@ const char* usage =
     "\n"
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
-    "              [--method open|closed]\n"
+    "              [--method open|closed] [--json]\n"
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
     "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
-    "      atomically; prints the report. Exit 0, or 1 if the exact verifier finds a\n"
+    "      atomically; prints a summary (--json: the full report). Exit 0, or 1 if the exact verifier finds a\n"
     "      violation in the written packing, 2 on bad input.\n"
     "  afpack mesh --domain D.wkt --particles P.wkt --out DIR [--weld-tolerance T]\n"
     "              [--kernel filtered|exact]\n"
@@ -141,14 +144,40 @@ int cmd_bench_accuracy(int argc, char** argv) {
 // The mesh stage and the effects that run on it: builds the mesh, runs each effect,
 // adds the requested files to the stage (mesh.vtu with the effects' fields) and returns
 // the report's "mesh" object; "effects" and "stages" entries go into `report`.
-nlohmann::ordered_json mesh_stage(const Domain& domain, const Polygon_list& particles, const Mesh_params& mp,
-                                  const std::function<bool(const std::string&)>& wants, Staged_output& stage,
-                                  const std::vector<std::shared_ptr<const Effect>>& effects,
-                                  const std::vector<int>* shape, const std::vector<std::string>* shape_names,
-                                  nlohmann::ordered_json& report) {
-  const Mesh m = build_mesh(domain, particles, mp);
+struct Medium_request {
+  const Domain* domain = nullptr;
+  const Polygon_list* particles = nullptr;
+  Mesh_params mesh;
+  std::function<bool(const std::string&)> wants;
+  std::vector<std::shared_ptr<const Effect>> effects;
+  const std::vector<int>* shape = nullptr;
+  const std::vector<std::string>* shape_names = nullptr;
+  const Particle_params* requested = nullptr;  ///< statistics: the requested distributions
+  Vec2 gravity{0, -1};
+  bool stats = false;
+};
+
+nlohmann::ordered_json mesh_stage(const Medium_request& q, Staged_output& stage, nlohmann::ordered_json& report) {
+  const Domain& domain = *q.domain;
+  const auto& wants = q.wants;
+  const auto& effects = q.effects;
+  const std::vector<int>* shape = q.shape;
+  const std::vector<std::string>* shape_names = q.shape_names;
+  const Mesh m = build_mesh(domain, *q.particles, q.mesh);
   report["stages"].push_back({{"name", "mesh"}, {"time_s", m.times.total_s}});
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(mesh_report_json(m, domain));
+  if (q.stats) {
+    const auto ts = std::chrono::steady_clock::now();
+    const Packing_stats ps = packing_stats(domain, *q.particles, m, q.requested, shape, q.gravity);
+    report["statistics"] = nlohmann::ordered_json::parse(ps.to_json());
+    if (wants("psd.svg")) stage.add("psd.svg", psd_svg(ps));
+    if (wants("rose.svg")) stage.add("rose.svg", rose_plot_svg(ps));
+    if (wants("coordination.svg")) stage.add("coordination.svg", coordination_svg(ps));
+    if (wants("porosity.svg")) stage.add("porosity.svg", porosity_svg(ps));
+    if (wants("voids.svg")) stage.add("voids.svg", voids_svg(ps));
+    report["stages"].push_back(
+        {{"name", "stats"}, {"time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count()}});
+  }
   Mesh_fields fields;
   for (std::size_t i = 0; i < effects.size(); ++i) {
     const Effect_context ctx{domain, m, shape, shape_names};
@@ -191,7 +220,67 @@ nlohmann::ordered_json mesh_stage(const Domain& domain, const Polygon_list& part
   return j;
 }
 
+// The few lines a user reads after `pack`: what was packed, whether it is certified, how
+// good it is, what the later stages found, and where every file went.
+std::string human_summary(const nlohmann::ordered_json& r, const std::string& dir, const std::vector<std::string>& files,
+                          bool room_left) {
+  char b[512];
+  std::string s;
+  std::snprintf(b, sizeof b, "afpack: %ld particles, density %.4f, in %.2f s (%s form, %s kernel, seed %llu)\n",
+                r["particles"].get<long>(), r["density"].get<double>(), r["time_s"].get<double>(),
+                r["method"].get<std::string>().c_str(), r["kernel"].get<std::string>().c_str(),
+                static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()));
+  s += b;
+  std::snprintf(b, sizeof b, "  certified: %s (exact check of the written files: %ld overlapping pairs, %ld outside, %.2f s)\n",
+                r["certified"].get<bool>() ? "yes" : "NO", r["overlapping_pairs"].get<long>(), r["outside"].get<long>(),
+                r["verify_time_s"].get<double>());
+  s += b;
+  const auto& led = r["largest_empty_disc"];
+  std::snprintf(b, sizeof b, "  largest empty disc: radius %.4g = %.2f mean circumradii%s\n", led["radius"].get<double>(),
+                led["relative"].get<double>(), room_left ? " (ROOM LEFT: see the warning)" : "; no room left for a particle");
+  s += b;
+  if (r.contains("mesh")) {
+    const auto& m = r["mesh"];
+    std::snprintf(b, sizeof b, "  mesh: %ld cells, %ld voids, %ld contacts (%ld open), coordination %.2f, porosity %.4f\n",
+                  m["cells"].get<long>(), m["voids"].get<long>(), m["contacts"]["total"].get<long>(),
+                  m["contacts"]["open"].get<long>(), m["coordination"]["mean"].get<double>(), m["porosity"].get<double>());
+    s += b;
+  }
+  if (r.contains("statistics")) {
+    const auto& st = r["statistics"];
+    std::snprintf(b, sizeof b, "  sizes: D10 %.4g, D50 %.4g, D90 %.4g%s; fabric anisotropy %.3f\n", st["size"]["d10"].get<double>(),
+                  st["size"]["d50"].get<double>(), st["size"]["d90"].get<double>(),
+                  st["size"]["ks_number"].is_null() ? ""
+                                                    : (", KS distance to the requested " +
+                                                       std::to_string(st["size"]["ks_number"].get<double>()).substr(0, 6)).c_str(),
+                  st["orientation"]["fabric_anisotropy"].get<double>());
+    s += b;
+  }
+  if (r.contains("effects"))
+    for (auto it = r["effects"].begin(); it != r["effects"].end(); ++it) {
+      const auto& e = it.value();
+      if (e.contains("k_eff"))
+        std::snprintf(b, sizeof b, "  %s: k_eff %.4g along %s\n", it.key().c_str(), e["k_eff"].get<double>(),
+                      e["direction"].get<std::string>().c_str());
+      else
+        std::snprintf(b, sizeof b, "  %s: u in [%.4g, %.4g], mean %.4g (%ld unknowns, %s)\n", it.key().c_str(),
+                      e["u_min"].get<double>(), e["u_max"].get<double>(), e["u_mean"].get<double>(),
+                      e["unknowns"].get<long>(), e["solver"].get<std::string>().c_str());
+      s += b;
+    }
+  s += "  files in " + dir + "/:";
+  for (const auto& f : files) s += " " + f;
+  s += "\n  (--json prints the full report)\n";
+  return s;
+}
+
 int cmd_pack(int argc, char** argv) {
+  // --json takes no value: strip it before the option parser.
+  bool json_out = false;
+  std::vector<char*> av(argv, argv + argc);
+  av.erase(std::remove_if(av.begin() + 2, av.end(), [&](char* x) { return std::strcmp(x, "--json") == 0 && (json_out = true); }), av.end());
+  argc = static_cast<int>(av.size());
+  argv = av.data();
   const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles", "--method"});
   if (a.pos.size() != 1) throw Input_error("pack: expected one scene file (see afpack --help)");
   const std::string* out = a.get("--out");
@@ -289,15 +378,23 @@ int cmd_pack(int argc, char** argv) {
     pl.first = pk.particles.first;
     std::vector<int> shape(pk.particles.shape.begin(), pk.particles.shape.end());
     if (!sc.effects.empty()) r["effects"] = nlohmann::ordered_json::object();
-    r["mesh"] = mesh_stage(sc.domain, pl, sc.mesh, [&](const std::string& f) { return sc.wants(f); }, stage,
-                           sc.effects, &shape, &names, r);
+    Medium_request q;
+    q.domain = &sc.domain, q.particles = &pl, q.mesh = sc.mesh, q.effects = sc.effects;
+    q.wants = [&](const std::string& f) { return sc.wants(f); };
+    q.shape = &shape, q.shape_names = &names, q.requested = &sc.params.particles, q.gravity = sc.params.gravity;
+    q.stats = sc.wants_stats();
+    r["mesh"] = mesh_stage(q, stage, r);
   }
   const std::string report = r.dump(2) + "\n";
   stage.add("report.json", report);
   stage.commit();
-  nlohmann::ordered_json shown = r;  // the front-length series stays in the file only
-  shown.erase("front_length");
-  std::cout << shown.dump(2) << "\n";
+  if (json_out) {
+    nlohmann::ordered_json shown = r;  // the front-length series stays in the file only
+    shown.erase("front_length");
+    std::cout << shown.dump(2) << "\n";
+  } else {
+    std::cout << human_summary(r, *out, stage.names(), room_left);
+  }
   return vr.certified() ? 0 : 1;
 }
 
@@ -333,8 +430,12 @@ int cmd_mesh(int argc, char** argv) {
   r["verify"] = nlohmann::ordered_json::parse(vr.to_json());
   r["stages"] = nlohmann::ordered_json::array();
   r["stages"].push_back({{"name", "verify"}, {"time_s", vr.time_s}});
-  r["mesh"] = mesh_stage(dom, pl, mp, [](const std::string& f) { return f != "field.svg" && f != "flux.svg"; }, stage, {},
-                         nullptr, nullptr, r);
+  Medium_request q;
+  q.domain = &dom, q.particles = &pl, q.mesh = mp;
+  q.wants = [](const std::string& f) {
+    return std::find(mesh_output_names().begin(), mesh_output_names().end(), f) != mesh_output_names().end();
+  };
+  r["mesh"] = mesh_stage(q, stage, r);
   stage.add("report.json", r.dump(2) + "\n");
   stage.commit();
   std::cout << r["mesh"].dump(2) << "\n";

@@ -25,6 +25,20 @@ double Distribution::mass() const {
   return 0.0;
 }
 
+double Distribution::cdf(double x) const {
+  if (x < min) return 0.0;
+  if (x >= max) return 1.0;
+  switch (kind) {
+    case Kind::fixed: return x >= a ? 1.0 : 0.0;
+    case Kind::uniform: return (x - min) / (max - min);
+    case Kind::normal: return (normal_cdf((x - a) / b) - normal_cdf((min - a) / b)) / mass();
+    case Kind::lognormal:
+      if (x <= 0) return 0.0;
+      return (normal_cdf((std::log(x) - a) / b) - (min > 0 ? normal_cdf((std::log(min) - a) / b) : 0.0)) / mass();
+  }
+  return 0.0;
+}
+
 void Distribution::validate(const std::string& field) const {
   auto fail = [&](const std::string& what) { throw Input_error(field + ": " + what); };
   if (!std::isfinite(min) || !std::isfinite(max) || !std::isfinite(a) || !std::isfinite(b))

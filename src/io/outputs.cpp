@@ -53,6 +53,7 @@ Staged_output::~Staged_output() {
 
 void Staged_output::add(const std::string& name, const std::string& content) {
   write_file_atomic(m_stage + "/" + name, content);
+  m_names.push_back(name);
 }
 
 void Staged_output::commit() {

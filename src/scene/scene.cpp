@@ -369,7 +369,12 @@ const std::vector<std::string>& output_names() {
   static const std::vector<std::string> v = {"particles.wkt", "particles.csv", "domain.wkt",   "packing.svg",
                                              "mesh",          "arrangement.txt", "mesh.vtu",   "mesh.off",
                                              "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv", "mesh.svg",
-                                             "field.svg", "flux.svg"};
+                                             "field.svg", "flux.svg", "stats", "psd.svg", "rose.svg",
+                                             "coordination.svg", "porosity.svg", "voids.svg"};
+  return v;
+}
+const std::vector<std::string>& stats_output_names() {
+  static const std::vector<std::string> v = {"psd.svg", "rose.svg", "coordination.svg", "porosity.svg", "voids.svg"};
   return v;
 }
 const std::vector<std::string>& mesh_output_names() {
@@ -382,10 +387,17 @@ bool Scene::wants(const std::string& file) const {
     if (o == file) return true;
   if (file != "mesh" && std::find(mesh_output_names().begin(), mesh_output_names().end(), file) != mesh_output_names().end())
     return wants("mesh");
+  if (file != "stats" && std::find(stats_output_names().begin(), stats_output_names().end(), file) != stats_output_names().end())
+    return wants("stats");
+  return false;
+}
+bool Scene::wants_stats() const {
+  for (const auto& f : stats_output_names())
+    if (wants(f)) return true;
   return false;
 }
 bool Scene::wants_mesh() const {
-  if (!effects.empty()) return true;  // every effect runs on the mesh
+  if (!effects.empty() || wants_stats()) return true;  // effects and statistics run on the mesh
   for (const auto& f : mesh_output_names())
     if (wants(f)) return true;
   return false;

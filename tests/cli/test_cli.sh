@@ -3,6 +3,8 @@
 set -u
 bin="$1"; data="$2"; tmp="$(mktemp -d)"; fail=0
 trap 'rm -rf "$tmp"' EXIT
+# The default scene without its "outputs" line: a plain packing scene.
+grep -v '"outputs"' "$data/default.json" | sed 's|"seed": 1,|"seed": 1|' > "$tmp/plain.json"
 check() {  # name expected_rc pattern cmd...
   local name="$1" want="$2" pat="$3"; shift 3
   out="$("$@" 2>&1)"; rc=$?
@@ -12,10 +14,10 @@ check() {  # name expected_rc pattern cmd...
 check help 0 "afpack pack" "$bin" --help
 check unknown-command 2 "unknown command" "$bin" frobnicate
 check missing-scene 2 "cannot open file" "$bin" pack "$tmp/none.json" --out "$tmp/o"
-check no-out 2 "--out DIR is required" "$bin" pack "$data/default.json"
-check bad-kernel 2 "unknown kernel" "$bin" pack "$data/default.json" --out "$tmp/o" --kernel wrong
+check no-out 2 "--out DIR is required" "$bin" pack "$tmp/plain.json"
+check bad-kernel 2 "unknown kernel" "$bin" pack "$tmp/plain.json" --out "$tmp/o" --kernel wrong
 [ -e "$tmp/o" ] && { echo "FAIL: bad input left an output directory"; fail=1; }
-check pack 0 '"overlapping_pairs": 0' "$bin" pack "$data/default.json" --out "$tmp/o" --max-particles 300
+check pack 0 '"overlapping_pairs": 0' "$bin" pack "$tmp/plain.json" --out "$tmp/o" --max-particles 300 --json
 for f in particles.wkt particles.csv domain.wkt report.json packing.svg; do
   [ -s "$tmp/o/$f" ] || { echo "FAIL: missing $f"; fail=1; }
 done
@@ -26,13 +28,13 @@ check verify-overlap 1 '"overlapping_pairs": 1' "$bin" verify --domain "$tmp/o/d
 echo "POLYGON((0 0, 1 0))" > "$tmp/broken.wkt"
 check verify-bad-input 2 "broken.wkt:1:" "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/broken.wkt"
 # bench-accuracy: one row per kernel; filtered and exact certified by the exact verifier.
-out="$("$bin" bench-accuracy "$data/default.json" --max-particles 200 2>&1)"
+out="$("$bin" bench-accuracy "$tmp/plain.json" --max-particles 200 2>&1)"
 for k in fast filtered exact; do grep -q "^| $k |" <<<"$out" || { echo "FAIL: bench-accuracy has no $k row: $out"; fail=1; }; done
 for k in filtered exact; do
   ov="$(grep "^| $k |" <<<"$out" | awk -F'|' '{gsub(/ /,"",$7); gsub(/ /,"",$8); print $7 $8}')"
   [ "$ov" = "00" ] || { echo "FAIL: bench-accuracy $k overlapping/outside = $ov"; fail=1; }
 done
-check open-method 0 '"method": "open"' "$bin" pack "$data/default.json" --out "$tmp/o2" --max-particles 200 --method open
+check open-method 0 '"method": "open"' "$bin" pack "$tmp/plain.json" --out "$tmp/o2" --max-particles 200 --method open --json
 # Particles that cannot fit at all: exit 2, naming both inradii; nothing is written.
 cat > "$tmp/nofit.json" <<'JSON'
 {"domain": {"type": "rectangle", "width": 1, "height": 1}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 2}}}
@@ -46,7 +48,7 @@ stages="$(python3 -c 'import json,sys; print(",".join(s["name"] for s in json.lo
 [ "$stages" = "pack,verify" ] || { echo "FAIL: plain pack ran stages $stages"; fail=1; }
 # Effects: Torres's diffusion example runs mesh, diffusion, effective_conductivity and
 # writes its pictures and mesh.vtu with u and flux, byte-identical on a second run.
-check torres 0 '"k_eff"' "$bin" pack "$data/torres/diffusion.json" --out "$tmp/td"
+check torres 0 '"k_eff"' "$bin" pack "$data/torres/diffusion.json" --out "$tmp/td" --json
 stages="$(python3 -c 'import json,sys; print(",".join(s["name"] for s in json.load(open(sys.argv[1]))["stages"]))' "$tmp/td/report.json")"
 [ "$stages" = "pack,verify,mesh,effects.diffusion,effects.effective_conductivity" ] || { echo "FAIL: torres stages $stages"; fail=1; }
 for f in field.svg flux.svg mesh.vtu; do [ -s "$tmp/td/$f" ] || { echo "FAIL: torres: missing $f"; fail=1; }; done
@@ -63,8 +65,8 @@ for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contac
 done
 grep -q '"mesh"' "$tmp/o/report.json" && { echo "FAIL: plain pack report has a mesh object"; fail=1; }
 # "outputs": ["mesh"] writes every mesh file, and only what is listed (plus report.json).
-sed 's|^{|{"outputs": ["mesh"], "mesh": {"weld_tolerance": 1e-9},|' "$data/default.json" > "$tmp/mesh.json"
-check pack-mesh 0 '"porosity"' "$bin" pack "$tmp/mesh.json" --out "$tmp/om" --max-particles 300
+sed 's|^{|{"outputs": ["mesh"], "mesh": {"weld_tolerance": 1e-9},|' "$tmp/plain.json" > "$tmp/mesh.json"
+check pack-mesh 0 '"porosity"' "$bin" pack "$tmp/mesh.json" --out "$tmp/om" --max-particles 300 --json
 for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv report.json; do
   [ -s "$tmp/om/$f" ] || { echo "FAIL: pack with mesh outputs: missing $f"; fail=1; }
 done
@@ -74,13 +76,13 @@ done
 for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv mesh.svg; do
   cmp -s "$tmp/om/$f" "$tmp/om2/$f" || { echo "FAIL: $f differs between two identical runs"; fail=1; }
 done
-sed 's|^{|{"outputs": ["contacts.csv", "particles.wkt"],|' "$data/default.json" > "$tmp/mesh1.json"
+sed 's|^{|{"outputs": ["contacts.csv", "particles.wkt"],|' "$tmp/plain.json" > "$tmp/mesh1.json"
 check pack-one-mesh-file 0 "" "$bin" pack "$tmp/mesh1.json" --out "$tmp/om1" --max-particles 100
 [ -s "$tmp/om1/contacts.csv" ] && [ -s "$tmp/om1/particles.wkt" ] && [ ! -e "$tmp/om1/mesh.vtu" ] ||
   { echo "FAIL: outputs [contacts.csv, particles.wkt] wrote: $(ls "$tmp/om1")"; fail=1; }
-sed 's|^{|{"outputs": ["mesh.vtk"],|' "$data/default.json" > "$tmp/badout.json"
+sed 's|^{|{"outputs": ["mesh.vtk"],|' "$tmp/plain.json" > "$tmp/badout.json"
 check bad-output-name 2 "outputs\[0\]: unknown output 'mesh.vtk'" "$bin" pack "$tmp/badout.json" --out "$tmp/ob"
-sed 's|^{|{"mesh": {"weld_tol": 1},|' "$data/default.json" > "$tmp/badmesh.json"
+sed 's|^{|{"mesh": {"weld_tol": 1},|' "$tmp/plain.json" > "$tmp/badmesh.json"
 check bad-mesh-field 2 "mesh.weld_tol: unknown field" "$bin" pack "$tmp/badmesh.json" --out "$tmp/ob"
 # afpack mesh on a packing file: verified first, then meshed; a bad packing is refused.
 check mesh-cmd 0 '"voids"' "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt" --out "$tmp/mo"
@@ -91,4 +93,12 @@ check mesh-uncertified 1 "not certified" "$bin" mesh --domain "$tmp/o/domain.wkt
 [ ! -e "$tmp/mbad" ] || { echo "FAIL: mesh of a bad packing wrote $tmp/mbad"; fail=1; }
 check mesh-bad-tol 2 "--weld-tolerance: 'x' is not a number" "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt" --out "$tmp/mt" --weld-tolerance x
 check mesh-missing 2 "expected --domain" "$bin" mesh --domain "$tmp/o/domain.wkt" --out "$tmp/mt"
+# The human summary (the default) lists every file written; the default scene writes its plots.
+check summary 0 "certified: yes" "$bin" pack "$data/default.json" --out "$tmp/od"
+for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg mesh.svg; do
+  [ -s "$tmp/od/$f" ] || { echo "FAIL: default scene: missing $f"; fail=1; }
+done
+listed="$("$bin" pack "$data/default.json" --out "$tmp/od" | grep '^  files in')"
+for f in $(ls "$tmp/od"); do grep -q " $f" <<<"$listed" || { echo "FAIL: summary does not list $f: $listed"; fail=1; }; done
+grep -q '"statistics"' "$tmp/od/report.json" || { echo "FAIL: default report has no statistics"; fail=1; }
 exit $fail

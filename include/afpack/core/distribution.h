@@ -23,6 +23,8 @@ struct Distribution {
   double sample(Rng& rng) const;
   /// Probability mass inside [min, max] (1 for fixed and uniform).
   double mass() const;
+  /// The truncated distribution's CDF at x (a step at the value for fixed).
+  double cdf(double x) const;
 };
 
 }  // namespace afpack

@@ -17,9 +17,11 @@ class Staged_output {
   ~Staged_output();  ///< removes the staging directory unless committed
   void add(const std::string& name, const std::string& content);
   void commit();
+  const std::vector<std::string>& names() const { return m_names; }  ///< files added, in order
 
  private:
   std::string m_dir, m_stage;
+  std::vector<std::string> m_names;
   bool m_done = false;
 };
 

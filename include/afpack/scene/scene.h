@@ -25,12 +25,14 @@ struct Scene {
   /// "effects": what to simulate on the medium, in order (each needs the mesh).
   std::vector<std::shared_ptr<const Effect>> effects;
   bool wants(const std::string& file) const;
-  bool wants_mesh() const;  ///< a mesh file or an effect: the mesh stage must run
+  bool wants_mesh() const;   ///< a mesh file, an effect or a statistics plot: the mesh stage must run
+  bool wants_stats() const;  ///< a statistics plot ("stats" stands for all of them)
 };
 
 /// Every name "outputs" accepts, in writing order.
 const std::vector<std::string>& output_names();
 const std::vector<std::string>& mesh_output_names();
+const std::vector<std::string>& stats_output_names();
 
 /// Reads and validates `path`. Throws Input_error.
 Scene load_scene(const std::string& path);
