@@ -25,3 +25,4 @@ add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $
 afpack_test(test_mesh mesh/test_mesh.cpp)
 afpack_test(test_mesh_io mesh/test_mesh_io.cpp)
 afpack_test(test_vem effects/test_vem.cpp)
+afpack_test(test_stats stats/test_packing_stats.cpp)

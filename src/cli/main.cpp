@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -45,6 +46,11 @@ const char* usage =
     "      DIR/arrangement.txt, mesh.vtu, mesh.off, mesh_veamy.txt, mesh_torres.txt, contacts.csv,\n"
     "      mesh.svg and report.json atomically. Example:\n"
     "        afpack mesh --domain out/domain.wkt --particles out/particles.wkt --out out/mesh\n"
+    "  afpack stats --domain D.wkt --particles P.wkt [--out DIR]\n"
+    "      The statistics of any packing file (verified first): sizes (D10, D50, D90), orientations and\n"
+    "      the contact fabric, coordination, porosity profiles, void sizes. Prints JSON; with --out writes\n"
+    "      psd.svg, rose.svg, coordination.svg, porosity.svg, voids.svg and stats.json atomically. Example:\n"
+    "        afpack stats --domain out/domain.wkt --particles out/particles.wkt --out out/stats\n"
     "  afpack verify --domain D.wkt --particles P.wkt\n"
     "      Exact check of a packing file as written: all particles convex, inside the closed domain,\n"
     "      no overlapping interiors. Prints JSON; exit 0 if certified, 1 on violations, 2 on bad input.\n"
@@ -153,6 +159,7 @@ struct Medium_request {
   const std::vector<int>* shape = nullptr;
   const std::vector<std::string>* shape_names = nullptr;
   const Particle_params* requested = nullptr;  ///< statistics: the requested distributions
+  const std::vector<double>* sizes = nullptr;   ///< statistics: the packer's sizes
   Vec2 gravity{0, -1};
   bool stats = false;
 };
@@ -168,7 +175,7 @@ nlohmann::ordered_json mesh_stage(const Medium_request& q, Staged_output& stage,
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(mesh_report_json(m, domain));
   if (q.stats) {
     const auto ts = std::chrono::steady_clock::now();
-    const Packing_stats ps = packing_stats(domain, *q.particles, m, q.requested, shape, q.gravity);
+    const Packing_stats ps = packing_stats(domain, *q.particles, m, q.requested, shape, q.gravity, q.sizes);
     report["statistics"] = nlohmann::ordered_json::parse(ps.to_json());
     if (wants("psd.svg")) stage.add("psd.svg", psd_svg(ps));
     if (wants("rose.svg")) stage.add("rose.svg", rose_plot_svg(ps));
@@ -383,6 +390,7 @@ int cmd_pack(int argc, char** argv) {
     q.wants = [&](const std::string& f) { return sc.wants(f); };
     q.shape = &shape, q.shape_names = &names, q.requested = &sc.params.particles, q.gravity = sc.params.gravity;
     q.stats = sc.wants_stats();
+    q.sizes = &pk.particles.size;
     r["mesh"] = mesh_stage(q, stage, r);
   }
   const std::string report = r.dump(2) + "\n";
@@ -442,6 +450,43 @@ int cmd_mesh(int argc, char** argv) {
   return 0;
 }
 
+int cmd_stats(int argc, char** argv) {
+  const Args a = parse_args(argc, argv, 2, {"--domain", "--particles", "--out"});
+  const std::string *d = a.get("--domain"), *p = a.get("--particles"), *out = a.get("--out");
+  if (!d || !p || !a.pos.empty())
+    throw Input_error("stats: expected --domain D.wkt --particles P.wkt [--out DIR] (see afpack --help)");
+  Domain dom = parse_wkt_domain(read_file(*d), *d);
+  dom.validate(*d);
+  const std::vector<Ring> rings = parse_wkt_particles(read_file(*p), *p);
+  const Verify_report vr = verify_packing(dom, rings);
+  if (!vr.certified()) {
+    std::cout << vr.to_json() << "\n";
+    std::cerr << "afpack: error: " << *p << ": the packing is not certified (see the violations above)\n";
+    return 1;
+  }
+  Polygon_list pl;
+  for (const Ring& r : rings) pl.add(r);
+  nlohmann::ordered_json r;
+  r["domain"] = *d;
+  r["particles_file"] = *p;
+  r["particles"] = rings.size();
+  r["stages"] = nlohmann::ordered_json::array();
+  // Without --out the files are staged in a scratch directory that is never committed.
+  Staged_output scratch_or_out(out ? *out : std::string("/tmp/afpack-stats.") + std::to_string(::getpid()));
+  Medium_request q;
+  q.domain = &dom, q.particles = &pl, q.stats = true;
+  q.wants = [&](const std::string& f) {
+    return out && std::find(stats_output_names().begin(), stats_output_names().end(), f) != stats_output_names().end();
+  };
+  r["mesh"] = mesh_stage(q, scratch_or_out, r);
+  if (out) {
+    scratch_or_out.add("stats.json", r.dump(2) + "\n");
+    scratch_or_out.commit();
+  }
+  std::cout << r["statistics"].dump(2) << "\n";
+  return 0;
+}
+
 int cmd_verify(int argc, char** argv) {
   const Args a = parse_args(argc, argv, 2, {"--domain", "--particles"});
   const std::string *d = a.get("--domain"), *p = a.get("--particles");
@@ -469,6 +514,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[1], "pack")) return cmd_pack(argc, argv);
     if (!std::strcmp(argv[1], "verify")) return cmd_verify(argc, argv);
     if (!std::strcmp(argv[1], "mesh")) return cmd_mesh(argc, argv);
+    if (!std::strcmp(argv[1], "stats")) return cmd_stats(argc, argv);
     if (!std::strcmp(argv[1], "bench-accuracy")) return cmd_bench_accuracy(argc, argv);
     throw Input_error(std::string("unknown command '") + argv[1] + "' (see afpack --help)");
   } catch (const Input_error& e) {

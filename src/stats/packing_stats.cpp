@@ -37,29 +37,27 @@ double strip_area(const Vec2* v, std::size_t n, Vec2 u, double lo, double hi) {
   return 0.5 * s;
 }
 
-double quantile(const std::vector<double>& x, const std::vector<double>& F, double q) {
-  for (std::size_t i = 0; i < x.size(); ++i)
-    if (F[i] >= q) {
-      if (i == 0 || F[i] == F[i - 1]) return x[i];
-      return x[i - 1] + (x[i] - x[i - 1]) * (q - F[i - 1]) / (F[i] - F[i - 1]);
-    }
-  return x.empty() ? 0 : x.back();
-}
-
 }  // namespace
 
 double ks_distance(const std::vector<double>& sorted, const std::function<double(double)>& F) {
+  // sup |F_n - F| is reached at a sample value or just below one: compare both sides of
+  // each distinct value (left limits through the next double down), so ties and a
+  // requested step (a fixed size) are exact.
   const double n = static_cast<double>(sorted.size());
   double d = 0;
-  for (std::size_t i = 0; i < sorted.size(); ++i) {
-    const double f = F(sorted[i]);
-    d = std::max({d, std::abs(static_cast<double>(i + 1) / n - f), std::abs(f - static_cast<double>(i) / n)});
+  for (std::size_t i = 0; i < sorted.size();) {
+    std::size_t j = i;
+    while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+    const double x = sorted[i];
+    d = std::max({d, std::abs(static_cast<double>(j) / n - F(x)),
+                  std::abs(static_cast<double>(i) / n - F(std::nextafter(x, -HUGE_VAL)))});
+    i = j;
   }
   return d;
 }
 
 Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh& m, const Particle_params* req,
-                            const std::vector<int>* shape, Vec2 gravity) {
+                            const std::vector<int>* shape, Vec2 gravity, const std::vector<double>* sizes) {
   Packing_stats s;
   const std::size_t n = ps.count();
   s.particles = n;
@@ -80,7 +78,7 @@ Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh&
       iyy += cr * (a.x * a.x + a.x * b.x + b.x * b.x) / 12;
       ixy += cr * (a.x * b.y + 2 * a.x * a.y + 2 * b.x * b.y + b.x * a.y) / 24;
     }
-    size[k] = r;
+    size[k] = sizes && k < sizes->size() ? (*sizes)[k] : r;
     mean_r += r;
     // Major principal axis: the direction of the largest second moment of position.
     double ang = 0.5 * std::atan2(2 * ixy, iyy - ixx) * 180 / M_PI;
@@ -127,10 +125,23 @@ Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh&
       z.achieved_area.push_back(atot > 0 ? acc / atot : 0);
     }
   }
-  z.d10 = quantile(z.cdf_x, z.achieved_number, 0.1), z.d50 = quantile(z.cdf_x, z.achieved_number, 0.5);
-  z.d90 = quantile(z.cdf_x, z.achieved_number, 0.9);
-  z.d10_area = quantile(z.cdf_x, z.achieved_area, 0.1), z.d50_area = quantile(z.cdf_x, z.achieved_area, 0.5);
-  z.d90_area = quantile(z.cdf_x, z.achieved_area, 0.9);
+  // Quantiles from the sample itself (the smallest size with at least that fraction below
+  // or at it), by number and by area.
+  if (n > 0) {
+    auto by_number = [&](double q) { return z.sizes[std::min(n - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(n))) - (q > 0 ? 1 : 0))]; };
+    z.d10 = by_number(0.1), z.d50 = by_number(0.5), z.d90 = by_number(0.9);
+    double atot = 0;
+    for (std::size_t k = 0; k < n; ++k) atot += area[k];
+    double acc = 0;
+    double* out[3] = {&z.d10_area, &z.d50_area, &z.d90_area};
+    const double qs[3] = {0.1, 0.5, 0.9};
+    int next = 0;
+    for (std::size_t j = 0; j < n && next < 3; ++j) {
+      acc += area[order[j]];
+      while (next < 3 && acc >= qs[next] * atot) *out[next++] = z.sizes[j];
+    }
+    while (next < 3) *out[next++] = z.sizes.back();
+  }
   if (req) {
     auto Fn = [&](double x) {
       double F = 0;

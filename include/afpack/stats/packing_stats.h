@@ -52,9 +52,11 @@ struct Packing_stats {
 };
 
 /// `requested` may be null (a packing file: nothing requested); `shape` per particle
-/// (or null). `gravity`: the profile axis "gravity" points against it.
+/// (or null); `sizes` the packer's own sizes (or null: the circumradius about the area
+/// centroid, which equals the size for every built-in shape up to rounding).
+/// `gravity`: the profile axis "gravity" points against it.
 Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh& m, const Particle_params* requested,
-                            const std::vector<int>* shape, Vec2 gravity);
+                            const std::vector<int>* shape, Vec2 gravity, const std::vector<double>* sizes = nullptr);
 
 /// The plots: psd.svg, rose.svg, coordination.svg, porosity.svg, voids.svg.
 std::string psd_svg(const Packing_stats& s);
