@@ -38,7 +38,8 @@ const char* usage =
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
     "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
     "      atomically; prints a summary (--json: the full report). Exit 0, or 1 if the exact verifier finds a\n"
-    "      violation in the written packing, 2 on bad input.\n"
+    "      violation in the written packing, 2 on bad input. Example:\n"
+    "        afpack pack data/default.json --out out/default\n"
     "  afpack mesh --domain D.wkt --particles P.wkt --out DIR [--weld-tolerance T]\n"
     "              [--kernel filtered|exact]\n"
     "      Verifies the packing file (exit 1 if it is not certified), then meshes particles and voids\n"
@@ -53,7 +54,8 @@ const char* usage =
     "        afpack stats --domain out/domain.wkt --particles out/particles.wkt --out out/stats\n"
     "  afpack verify --domain D.wkt --particles P.wkt\n"
     "      Exact check of a packing file as written: all particles convex, inside the closed domain,\n"
-    "      no overlapping interiors. Prints JSON; exit 0 if certified, 1 on violations, 2 on bad input.\n"
+    "      no overlapping interiors. Prints JSON; exit 0 if certified, 1 on violations, 2 on bad input. Example:\n"
+    "        afpack verify --domain out/default/domain.wkt --particles out/default/particles.wkt\n"
     "  afpack bench-accuracy SCENE.json [--max-particles N] [--method open|closed]\n"
     "      Runs the scene with each kernel (fast, filtered, exact) and prints one table row per\n"
     "      kernel: time, ratio to fast, particles, density, the exact verifier's counts, max\n"
@@ -182,6 +184,9 @@ nlohmann::ordered_json mesh_stage(const Medium_request& q, Staged_output& stage,
     if (wants("coordination.svg")) stage.add("coordination.svg", coordination_svg(ps));
     if (wants("porosity.svg")) stage.add("porosity.svg", porosity_svg(ps));
     if (wants("voids.svg")) stage.add("voids.svg", voids_svg(ps));
+    if (wants("particles.vtu"))
+      stage.add("particles.vtu", particles_vtu(*q.particles, shape ? *shape : std::vector<int>(), ps.size_of, ps.angle_deg,
+                                               ps.coordination));
     report["stages"].push_back(
         {{"name", "stats"}, {"time_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - ts).count()}});
   }
@@ -500,8 +505,22 @@ int cmd_verify(int argc, char** argv) {
 
 }  // namespace
 
+// `afpack CMD --help`: that command's part of the usage.
+std::string command_help(const std::string& cmd) {
+  const std::string text = usage, key = "  afpack " + cmd + " ";
+  const auto a = text.find(key);
+  if (a == std::string::npos) return text;
+  auto b = text.find("\n  afpack ", a + 1);
+  return text.substr(a, b == std::string::npos ? std::string::npos : b + 1 - a);
+}
+
 int main(int argc, char** argv) {
   keep_freed_memory();
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      std::cout << "usage:\n" << command_help(argv[1]);
+      return 0;
+    }
   try {
     if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h")) {
       std::cout << usage;

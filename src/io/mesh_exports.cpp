@@ -90,6 +90,42 @@ std::string mesh_vtu(const Mesh& m, const Mesh_fields* fields) {
   return s;
 }
 
+std::string particles_vtu(const Polygon_list& ps, const std::vector<int>& shape, const std::vector<double>& size,
+                          const std::vector<double>& angle_deg, const std::vector<int>& coordination) {
+  const std::size_t n = ps.count();
+  std::string s = "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+  s += "<UnstructuredGrid>\n<Piece NumberOfPoints=\"" + std::to_string(ps.verts.size()) + "\" NumberOfCells=\"" +
+       std::to_string(n) + "\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+  for (const Vec2& p : ps.verts) s += format_double(p.x) + " " + format_double(p.y) + " 0\n";
+  s += "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    for (std::uint32_t i = ps.first[k]; i < ps.first[k + 1]; ++i) s += (i > ps.first[k] ? " " : "") + std::to_string(i);
+    s += "\n";
+  }
+  s += "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) s += std::to_string(ps.first[k + 1]) + "\n";
+  s += "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+  for (std::size_t k = 0; k < n; ++k) s += "7\n";
+  s += "</DataArray>\n</Cells>\n<CellData Scalars=\"coordination\">\n";
+  auto ints = [&](const char* name, auto get) {
+    s += std::string("<DataArray type=\"Int32\" Name=\"") + name + "\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < n; ++k) s += std::to_string(get(k)) + "\n";
+    s += "</DataArray>\n";
+  };
+  auto reals = [&](const char* name, const std::vector<double>& v) {
+    s += std::string("<DataArray type=\"Float64\" Name=\"") + name + "\" format=\"ascii\">\n";
+    for (std::size_t k = 0; k < n; ++k) s += format_double(k < v.size() ? v[k] : 0.0) + "\n";
+    s += "</DataArray>\n";
+  };
+  ints("id", [](std::size_t k) { return static_cast<long>(k); });
+  ints("shape", [&](std::size_t k) { return k < shape.size() ? shape[k] : -1; });
+  reals("size", size);
+  reals("angle", angle_deg);
+  ints("coordination", [&](std::size_t k) { return k < coordination.size() ? coordination[k] : 0; });
+  s += "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+  return s;
+}
+
 std::string mesh_off(const Mesh& m) {
   std::string s = "OFF\n" + std::to_string(m.points.size()) + " " + std::to_string(m.cells()) + " 0\n";
   for (const Vec2& p : m.points) s += format_double(p.x) + " " + format_double(p.y) + " 0\n";

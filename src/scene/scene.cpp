@@ -370,11 +370,13 @@ const std::vector<std::string>& output_names() {
                                              "mesh",          "arrangement.txt", "mesh.vtu",   "mesh.off",
                                              "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv", "mesh.svg",
                                              "field.svg", "flux.svg", "stats", "psd.svg", "rose.svg",
-                                             "coordination.svg", "porosity.svg", "voids.svg"};
+                                             "coordination.svg", "porosity.svg", "voids.svg",
+                                             "particles.vtu"};
   return v;
 }
 const std::vector<std::string>& stats_output_names() {
-  static const std::vector<std::string> v = {"psd.svg", "rose.svg", "coordination.svg", "porosity.svg", "voids.svg"};
+  static const std::vector<std::string> v = {"psd.svg", "rose.svg", "coordination.svg", "porosity.svg", "voids.svg",
+                                             "particles.vtu"};
   return v;
 }
 const std::vector<std::string>& mesh_output_names() {

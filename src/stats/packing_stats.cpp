@@ -87,6 +87,7 @@ Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh&
     s.angle_deg[k] = ang;
   }
   mean_r = n ? mean_r / static_cast<double>(n) : 1;
+  s.size_of = size;
   s.rose.assign(18, 0);
   for (double a : s.angle_deg) s.rose[std::min<std::size_t>(17, static_cast<std::size_t>(a / 10))] += 1;
 

@@ -101,4 +101,11 @@ done
 listed="$("$bin" pack "$data/default.json" --out "$tmp/od" | grep '^  files in')"
 for f in $(ls "$tmp/od"); do grep -q " $f" <<<"$listed" || { echo "FAIL: summary does not list $f: $listed"; fail=1; }; done
 grep -q '"statistics"' "$tmp/od/report.json" || { echo "FAIL: default report has no statistics"; fail=1; }
+# afpack stats on a packing file; per-command help with an example.
+check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
+for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do
+  [ -s "$tmp/st/$f" ] || { echo "FAIL: afpack stats: missing $f"; fail=1; }
+done
+check stats-bad 1 "not certified" "$bin" stats --domain "$tmp/o/domain.wkt" --particles "$tmp/bad.wkt"
+for c in pack mesh stats verify; do check "help-$c" 0 "Example:" "$bin" "$c" --help; done
 exit $fail

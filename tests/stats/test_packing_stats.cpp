@@ -9,6 +9,8 @@
 
 #include "../mesh/mesh_fixtures.h"
 #include "afpack/core/rng.h"
+#include "afpack/core/shape.h"
+#include "afpack/io/mesh_exports.h"
 #include "afpack/io/svg_plot.h"
 #include "afpack/stats/packing_stats.h"
 
@@ -164,6 +166,46 @@ TEST(SvgPlot, ParsesWithTheExpectedMarksAndRanges) {
   marks = 0, pos = 0;
   while ((pos = rose.find("class=\"mark\"", pos)) != std::string::npos) ++marks, ++pos;
   EXPECT_EQ(marks, 36u);
+}
+
+}  // namespace
+
+namespace {
+
+// particles.vtu reads back to the same counts and areas, with the coordination array.
+TEST(PackingStats, ParticlesVtuReadsBack) {
+  Scene sc = load_scene(std::string(AFPACK_SOURCE_DIR) + "/data/paper/eb_circle.json");
+  sc.params.max_particles = 500;
+  const Polygon_list ps = packed(sc);
+  const Mesh m = build_mesh(sc.domain, ps);
+  const Packing_stats s = packing_stats(sc.domain, ps, m, nullptr, nullptr, {0, -1});
+  const std::string v = particles_vtu(ps, std::vector<int>(ps.count(), 0), s.size_of, s.angle_deg, s.coordination);
+  boost::property_tree::ptree t;
+  std::istringstream xs(v);
+  ASSERT_NO_THROW(boost::property_tree::read_xml(xs, t));
+  auto array = [&](const std::string& name) {
+    const auto a = v.find(name);
+    const auto b = v.find('>', a) + 1, e = v.find("</DataArray>", b);
+    std::istringstream is(v.substr(b, e - b));
+    std::vector<double> out;
+    double x;
+    while (is >> x) out.push_back(x);
+    return out;
+  };
+  const auto pts = array("NumberOfComponents=\"3\""), conn = array("Name=\"connectivity\""), off = array("Name=\"offsets\"");
+  const auto coord = array("Name=\"coordination\"");
+  ASSERT_EQ(off.size(), ps.count());
+  ASSERT_EQ(coord.size(), ps.count());
+  for (std::size_t k = 0, at = 0; k < ps.count(); ++k) {
+    double a = 0;
+    const std::size_t b = at;
+    for (; at < static_cast<std::size_t>(off[k]); ++at) {
+      const std::size_t i = static_cast<std::size_t>(conn[at]), j = static_cast<std::size_t>(conn[at + 1 < static_cast<std::size_t>(off[k]) ? at + 1 : b]);
+      a += pts[3 * i] * pts[3 * j + 1] - pts[3 * j] * pts[3 * i + 1];
+    }
+    EXPECT_NEAR(0.5 * a, polygon_area(ps.poly(k)), 1e-9);
+    EXPECT_EQ(coord[k], s.coordination[k]);
+  }
 }
 
 }  // namespace

@@ -23,6 +23,10 @@ std::string mesh_torres(const Mesh& m);
 /// SVG of the cells: particles blue, voids orange, the boundary black; empty above
 /// max_cells.
 std::string mesh_svg(const Mesh& m, std::size_t max_cells = 400000);
+/// The particles alone for ParaView: VTK_POLYGON cells with cell data id, shape (index),
+/// size, angle (principal axis, degrees) and coordination.
+std::string particles_vtu(const Polygon_list& ps, const std::vector<int>& shape, const std::vector<double>& size,
+                          const std::vector<double>& angle_deg, const std::vector<int>& coordination);
 /// i,j,type,ax,ay,bx,by,nx,ny,gap,welded (j = -1: the boundary).
 std::string contacts_csv(const Mesh& m);
 
