@@ -34,10 +34,11 @@ const char* usage =
     "\n"
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
-    "              [--method open|closed] [--json]\n"
+    "              [--method open|closed] [--json] [--quiet]\n"
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
     "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
-    "      atomically; prints a summary (--json: the full report). Exit 0, or 1 if the exact verifier finds a\n"
+    "      atomically; prints a summary (--json: the full report); on a terminal a progress line on\n"
+    "      stderr (--quiet: none). Exit 0, or 1 if the exact verifier finds a\n"
     "      violation in the written packing, 2 on bad input. Example:\n"
     "        afpack pack data/default.json --out out/default\n"
     "  afpack mesh --domain D.wkt --particles P.wkt --out DIR [--weld-tolerance T]\n"
@@ -287,10 +288,16 @@ std::string human_summary(const nlohmann::ordered_json& r, const std::string& di
 }
 
 int cmd_pack(int argc, char** argv) {
-  // --json takes no value: strip it before the option parser.
-  bool json_out = false;
+  // --json and --quiet take no value: strip them before the option parser.
+  bool json_out = false, quiet = false;
   std::vector<char*> av(argv, argv + argc);
-  av.erase(std::remove_if(av.begin() + 2, av.end(), [&](char* x) { return std::strcmp(x, "--json") == 0 && (json_out = true); }), av.end());
+  av.erase(std::remove_if(av.begin() + 2, av.end(),
+                          [&](char* x) {
+                            if (!std::strcmp(x, "--json")) return json_out = true;
+                            if (!std::strcmp(x, "--quiet")) return quiet = true;
+                            return false;
+                          }),
+           av.end());
   argc = static_cast<int>(av.size());
   argv = av.data();
   const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles", "--method"});
@@ -307,7 +314,21 @@ int cmd_pack(int argc, char** argv) {
   }
 
   Staged_output stage(*out);  // fails early if DIR cannot be created
+  // Progress on stderr only when it is a terminal (never in pipes or CI logs).
+  const bool progress = !quiet && ::isatty(2);
+  const auto started = std::chrono::steady_clock::now();
+  if (progress)
+    sc.params.progress = [&, target = sc.params.max_particles](long placed, double fraction) {
+      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      // Done-ness: the larger of the count against max_particles and the covered area
+      // against a typical final density (0.75).
+      const double f = std::min(0.999, std::max(static_cast<double>(placed) / static_cast<double>(target), fraction / 0.75));
+      std::fprintf(stderr, "\rafpack: %ld particles placed, %.0f/s, about %.1f s left   ", placed, placed / std::max(t, 1e-9),
+                   t * (1 - f) / std::max(f, 1e-9));
+      std::fflush(stderr);
+    };
   const Run run = pack_and_certify(sc);
+  if (progress) std::fprintf(stderr, "\r\033[K");
   const Packing& pk = run.packing;
   const Verify_report& vr = run.verify;
   if (pk.particles.count() == 0) {

@@ -182,7 +182,12 @@ class Front_packer {
                         cand.radius);
     m_grid.insert(id, c);
     m_rmax = std::max(m_rmax, cand.radius);
+    if (m_p.progress) {
+      m_area_placed += polygon_area({m_tmp.data(), (int)m_tmp.size()});
+      if (((id + 1) & 4095) == 0) m_p.progress(id + 1, m_area_placed / m_dom.area());
+    }
   }
+  double m_area_placed = 0;  // for the progress callback only
 
   // Only walls strictly between front nodes a and b: a bridge may cover walls (the
   // bottom wall at the end of the first layer), never particles still on the front.

@@ -101,6 +101,16 @@ done
 listed="$("$bin" pack "$data/default.json" --out "$tmp/od" | grep '^  files in')"
 for f in $(ls "$tmp/od"); do grep -q " $f" <<<"$listed" || { echo "FAIL: summary does not list $f: $listed"; fail=1; }; done
 grep -q '"statistics"' "$tmp/od/report.json" || { echo "FAIL: default report has no statistics"; fail=1; }
+# The progress line never appears in a pipe (stderr is not a terminal here); on a
+# terminal (script(1) gives one) it does, and --quiet silences it.
+out="$("$bin" pack "$data/bench_box_1e5.json" --out "$tmp/pg" --max-particles 9000 2>&1)"
+grep -q "particles placed" <<<"$out" && { echo "FAIL: progress line in a pipe"; fail=1; }
+if command -v script > /dev/null; then
+  tty_out="$(script -qc "$bin pack $data/bench_box_1e5.json --out $tmp/pg --max-particles 9000" /dev/null 2>&1)"
+  grep -q "particles placed" <<<"$tty_out" || { echo "FAIL: no progress line on a terminal"; fail=1; }
+  tty_out="$(script -qc "$bin pack $data/bench_box_1e5.json --out $tmp/pg --max-particles 9000 --quiet" /dev/null 2>&1)"
+  grep -q "particles placed" <<<"$tty_out" && { echo "FAIL: --quiet printed a progress line"; fail=1; }
+fi
 # afpack stats on a packing file; per-command help with an example.
 check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
 for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do

@@ -2,6 +2,7 @@
 // here; pack() dispatches once on the kernel mode into explicitly instantiated code.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ struct Pack_params {
   /// then along the front, layer after layer) or "lowest" (always the lowest front
   /// segment along gravity next; suits curved and non-convex domains).
   std::string open_order = "layers";
+  /// Called every 4096 placements with the particles placed and the area fraction they
+  /// cover (the CLI's progress bar); never changes the packing.
+  std::function<void(long placed, double area_fraction)> progress;
 };
 
 /// Placed particles, stored flat (no per-particle allocation).
