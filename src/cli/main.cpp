@@ -165,6 +165,7 @@ struct Medium_request {
   const std::vector<double>* sizes = nullptr;   ///< statistics: the packer's sizes
   Vec2 gravity{0, -1};
   bool stats = false;
+  std::vector<int>* coordination_out = nullptr;  ///< filled with contacts per particle
 };
 
 nlohmann::ordered_json mesh_stage(const Medium_request& q, Staged_output& stage, nlohmann::ordered_json& report) {
@@ -176,6 +177,13 @@ nlohmann::ordered_json mesh_stage(const Medium_request& q, Staged_output& stage,
   const Mesh m = build_mesh(domain, *q.particles, q.mesh);
   report["stages"].push_back({{"name", "mesh"}, {"time_s", m.times.total_s}});
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(mesh_report_json(m, domain));
+  if (q.coordination_out) {
+    q.coordination_out->assign(m.particles, 0);
+    for (const Contact& c : m.contacts) {
+      (*q.coordination_out)[c.i]++;
+      if (c.j >= 0) (*q.coordination_out)[c.j]++;
+    }
+  }
   if (q.stats) {
     const auto ts = std::chrono::steady_clock::now();
     const Packing_stats ps = packing_stats(domain, *q.particles, m, q.requested, shape, q.gravity, q.sizes);
@@ -399,11 +407,11 @@ int cmd_pack(int argc, char** argv) {
 
   if (sc.wants("particles.wkt")) stage.add("particles.wkt", wkt);
   if (sc.wants("domain.wkt")) stage.add("domain.wkt", dom_wkt);
-  if (sc.wants("particles.csv")) stage.add("particles.csv", particles_csv(pk.particles, names));
   if (sc.wants("packing.svg")) {
     const std::string svg = packing_svg(sc.domain, pk.particles);
     if (!svg.empty()) stage.add("packing.svg", svg);
   }
+  std::vector<int> coordination;
   if (sc.wants_mesh()) {
     if (!vr.certified()) throw Input_error(sc.path + ": the packing is not certified, so it is not meshed");
     Polygon_list pl;
@@ -416,9 +424,12 @@ int cmd_pack(int argc, char** argv) {
     q.wants = [&](const std::string& f) { return sc.wants(f); };
     q.shape = &shape, q.shape_names = &names, q.requested = &sc.params.particles, q.gravity = sc.params.gravity;
     q.stats = sc.wants_stats();
+    q.coordination_out = &coordination;
     q.sizes = &pk.particles.size;
     r["mesh"] = mesh_stage(q, stage, r);
   }
+  if (sc.wants("particles.csv"))
+    stage.add("particles.csv", particles_csv(pk.particles, names, sc.wants_mesh() ? &coordination : nullptr));
   const std::string report = r.dump(2) + "\n";
   stage.add("report.json", report);
   stage.commit();

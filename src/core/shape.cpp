@@ -176,3 +176,24 @@ void transform_shape(const Shape& ref, double alpha, double l1, double l2, std::
 }
 
 }  // namespace afpack
+
+namespace afpack {
+
+double principal_angle_deg(Poly_view p) {
+  const Vec2 c = polygon_centroid(p);
+  double ixx = 0, iyy = 0, ixy = 0;  // second moments about c, by triangles (c, p_i, p_i+1)
+  for (int i = 0; i < p.n; ++i) {
+    const Vec2 a = p[i] - c, b = p[(i + 1) % p.n] - c;
+    const double cr = cross(a, b);
+    ixx += cr * (a.y * a.y + a.y * b.y + b.y * b.y) / 12;
+    iyy += cr * (a.x * a.x + a.x * b.x + b.x * b.x) / 12;
+    ixy += cr * (a.x * b.y + 2 * a.x * a.y + 2 * b.x * b.y + b.x * a.y) / 24;
+  }
+  // Isotropic to rounding (regular polygons): no axis.
+  if (std::abs(iyy - ixx) + std::abs(2 * ixy) <= 1e-9 * (std::abs(ixx) + std::abs(iyy))) return -1;
+  double ang = 0.5 * std::atan2(2 * ixy, iyy - ixx) * 180 / M_PI;
+  if (ang < 0) ang += 180;
+  return ang >= 180 ? ang - 180 : ang;
+}
+
+}  // namespace afpack

@@ -1,5 +1,7 @@
 #include "afpack/io/outputs.h"
 
+#include "afpack/core/shape.h"
+
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -85,12 +87,14 @@ std::string particles_wkt(const Particle_set& ps) {
   return s;
 }
 
-std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& names) {
-  std::string s = "id,shape,cx,cy,size,angle,vertices,boundary_fitted\n";
+std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& names, const std::vector<int>* coordination) {
+  std::string s = "id,shape,cx,cy,size,angle,vertices,boundary_fitted,principal_angle,coordination\n";
   for (std::size_t i = 0; i < ps.count(); ++i) {
+    const double pa = principal_angle_deg(ps.poly(i));
     s += std::to_string(i + 1) + ',' + names[ps.shape[i]] + ',' + format_double(ps.center[i].x) + ',' +
          format_double(ps.center[i].y) + ',' + format_double(ps.size[i]) + ',' + format_double(ps.angle_deg[i]) + ',' +
-         std::to_string(ps.poly(i).n) + ',' + (ps.fitted[i] ? "1" : "0") + '\n';
+         std::to_string(ps.poly(i).n) + ',' + (ps.fitted[i] ? "1" : "0") + ',' + (pa < 0 ? std::string("-1") : format_double(pa)) +
+         ',' + std::to_string(coordination && i < coordination->size() ? (*coordination)[i] : -1) + '\n';
   }
   return s;
 }

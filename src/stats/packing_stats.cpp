@@ -68,28 +68,17 @@ Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh&
     const Poly_view p = ps.poly(k);
     area[k] = polygon_area(p);
     const Vec2 c = polygon_centroid(p);
-    double r = 0, ixx = 0, iyy = 0, ixy = 0;
-    for (int i = 0; i < p.n; ++i) {
-      r = std::max(r, norm(p[i] - c));
-      // Second moments of the triangle (c, p_i, p_i+1) about c.
-      const Vec2 a = p[i] - c, b = p[(i + 1) % p.n] - c;
-      const double cr = cross(a, b);
-      ixx += cr * (a.y * a.y + a.y * b.y + b.y * b.y) / 12;
-      iyy += cr * (a.x * a.x + a.x * b.x + b.x * b.x) / 12;
-      ixy += cr * (a.x * b.y + 2 * a.x * a.y + 2 * b.x * b.y + b.x * a.y) / 24;
-    }
+    double r = 0;
+    for (int i = 0; i < p.n; ++i) r = std::max(r, norm(p[i] - c));
     size[k] = sizes && k < sizes->size() ? (*sizes)[k] : r;
     mean_r += r;
-    // Major principal axis: the direction of the largest second moment of position.
-    double ang = 0.5 * std::atan2(2 * ixy, iyy - ixx) * 180 / M_PI;
-    if (ang < 0) ang += 180;
-    if (ang >= 180) ang -= 180;
-    s.angle_deg[k] = ang;
+    s.angle_deg[k] = principal_angle_deg(p);
   }
   mean_r = n ? mean_r / static_cast<double>(n) : 1;
   s.size_of = size;
   s.rose.assign(18, 0);
-  for (double a : s.angle_deg) s.rose[std::min<std::size_t>(17, static_cast<std::size_t>(a / 10))] += 1;
+  for (double a : s.angle_deg)
+    if (a >= 0) s.rose[std::min<std::size_t>(17, static_cast<std::size_t>(a / 10))] += 1;  // isotropic: no axis
 
   // Sizes: achieved and requested CDFs by number and by area.
   Size_stats& z = s.size;

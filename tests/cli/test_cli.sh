@@ -111,6 +111,13 @@ if command -v script > /dev/null; then
   tty_out="$(script -qc "$bin pack $data/bench_box_1e5.json --out $tmp/pg --max-particles 9000 --quiet" /dev/null 2>&1)"
   grep -q "particles placed" <<<"$tty_out" && { echo "FAIL: --quiet printed a progress line"; fail=1; }
 fi
+# particles.csv: the principal axis always, the coordination when the mesh stage ran
+# (-1 otherwise); a rectangle's principal axis is its rotation modulo 180.
+head -1 "$tmp/od/particles.csv" | grep -q ',principal_angle,coordination$' || { echo "FAIL: csv header"; fail=1; }
+awk -F, 'NR > 1 && $10 < 0 { bad = 1 } END { exit bad }' "$tmp/od/particles.csv" || { echo "FAIL: default scene csv lacks coordination"; fail=1; }
+awk -F, 'NR > 1 && $10 != -1 { bad = 1 } END { exit bad }' "$tmp/o/particles.csv" || { echo "FAIL: plain scene csv has coordination"; fail=1; }
+awk -F, 'NR > 1 && $2 == "rectangle" { d = ($6 % 180) - $9; if (d > 1e-6 || d < -1e-6) bad = 1 } END { exit bad }' "$tmp/od/particles.csv" ||
+  { echo "FAIL: rectangle principal angle is not its rotation"; fail=1; }
 # afpack stats on a packing file; per-command help with an example.
 check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
 for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do

@@ -41,5 +41,8 @@ double circumradius(Poly_view offsets);
 double polygon_area(Poly_view p);
 /// Area centroid.
 Vec2 polygon_centroid(Poly_view p);
+/// Direction of the major principal axis of the second moment of area, degrees in
+/// [0, 180); -1 for an isotropic polygon (a regular one: its moments have no axis).
+double principal_angle_deg(Poly_view p);
 
 }  // namespace afpack

@@ -29,7 +29,11 @@ class Staged_output {
 void write_file_atomic(const std::string& path, const std::string& content);
 
 std::string particles_wkt(const Particle_set& ps);
-std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& shape_names);
+/// Columns id,shape,cx,cy,size,angle,vertices,boundary_fitted,principal_angle,coordination:
+/// principal_angle is the major axis of the second moment (-1: isotropic, e.g. regular);
+/// coordination the contact count when the mesh stage ran (`coordination` non-null), else -1.
+std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& shape_names,
+                          const std::vector<int>* coordination = nullptr);
 /// SVG of the domain and particles, y up; empty string if there are more than max_particles.
 std::string packing_svg(const Domain& d, const Particle_set& ps, std::size_t max_particles = 300000);
 

@@ -26,9 +26,9 @@ struct Size_stats {
 struct Packing_stats {
   std::size_t particles = 0;
   Size_stats size;
-  std::vector<double> angle_deg;            ///< principal-axis angle per particle, [0, 180)
+  std::vector<double> angle_deg;            ///< principal-axis angle per particle, [0, 180); -1: isotropic
   std::vector<double> size_of;              ///< size per particle (in particle order)
-  std::vector<double> rose;                 ///< counts in 18 sectors of 10 degrees
+  std::vector<double> rose;                 ///< counts in 18 sectors of 10 degrees (anisotropic particles)
   double fabric[2][2] = {{0, 0}, {0, 0}};   ///< (1/Nc) sum n n^T over particle-particle contacts
   double fabric_eig[2] = {0, 0}, fabric_anisotropy = 0, fabric_angle_deg = 0;
   std::vector<int> coordination;            ///< per particle (boundary contacts included)
