@@ -407,10 +407,6 @@ int cmd_pack(int argc, char** argv) {
 
   if (sc.wants("particles.wkt")) stage.add("particles.wkt", wkt);
   if (sc.wants("domain.wkt")) stage.add("domain.wkt", dom_wkt);
-  if (sc.wants("packing.svg")) {
-    const std::string svg = packing_svg(sc.domain, pk.particles);
-    if (!svg.empty()) stage.add("packing.svg", svg);
-  }
   std::vector<int> coordination;
   if (sc.wants_mesh()) {
     if (!vr.certified()) throw Input_error(sc.path + ": the packing is not certified, so it is not meshed");
@@ -428,6 +424,8 @@ int cmd_pack(int argc, char** argv) {
     q.sizes = &pk.particles.size;
     r["mesh"] = mesh_stage(q, stage, r);
   }
+  if (sc.wants("packing.svg"))
+    stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg, sc.wants_mesh() ? &coordination : nullptr));
   if (sc.wants("particles.csv"))
     stage.add("particles.csv", particles_csv(pk.particles, names, sc.wants_mesh() ? &coordination : nullptr));
   const std::string report = r.dump(2) + "\n";

@@ -99,8 +99,8 @@ std::string particles_csv(const Particle_set& ps, const std::vector<std::string>
   return s;
 }
 
-std::string packing_svg(const Domain& d, const Particle_set& ps, std::size_t max_particles) {
-  if (ps.count() > max_particles) return {};
+std::string packing_svg(const Domain& d, const Particle_set& ps, const Packing_svg_options& opt,
+                        const std::vector<int>* coordination) {
   Vec2 lo, hi;
   d.bbox(lo, hi);
   const double w = hi.x - lo.x, h = hi.y - lo.y, m = 0.02 * std::max(w, h);
@@ -127,13 +127,54 @@ std::string packing_svg(const Domain& d, const Particle_set& ps, std::size_t max
     for (const Ring& hr : g.holes) ring(hr);
   }
   s += "\"/>\n";
+  // Viridis at 5 stops for sizes and heat maps.
+  auto ramp = [](double t) {
+    static const double st[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+    t = std::min(1.0, std::max(0.0, t)) * 4;
+    const int i = std::min(3, static_cast<int>(t));
+    const double f = t - i;
+    char c[16];
+    std::snprintf(c, sizeof c, "#%02x%02x%02x", static_cast<int>(st[i][0] + f * (st[i + 1][0] - st[i][0])),
+                  static_cast<int>(st[i][1] + f * (st[i + 1][1] - st[i][1])), static_cast<int>(st[i][2] + f * (st[i + 1][2] - st[i][2])));
+    return std::string(c);
+  };
+  if (ps.count() > opt.max_particles) {
+    // Too many to draw: a heat map of the solid fraction, particle areas binned by
+    // centroid into square cells of at least 4 mean sizes (about 200 cells across).
+    double mean = 0;
+    for (std::size_t i = 0; i < ps.count(); ++i) mean += ps.radius[i];
+    mean /= static_cast<double>(std::max<std::size_t>(1, ps.count()));
+    const double cell = std::max(std::max(w, h) / 200, 4 * mean);
+    const int nx = std::max(1, static_cast<int>(std::ceil(w / cell))), ny = std::max(1, static_cast<int>(std::ceil(h / cell)));
+    std::vector<double> a(static_cast<std::size_t>(nx) * ny, 0);
+    for (std::size_t i = 0; i < ps.count(); ++i) {
+      const int ix = std::min(nx - 1, static_cast<int>((ps.center[i].x - lo.x) / cell));
+      const int iy = std::min(ny - 1, static_cast<int>((ps.center[i].y - lo.y) / cell));
+      a[static_cast<std::size_t>(iy) * nx + ix] += polygon_area(ps.poly(i));
+    }
+    s += "<g class=\"heatmap\">\n";
+    for (int iy = 0; iy < ny; ++iy)
+      for (int ix = 0; ix < nx; ++ix) {
+        const double f = a[static_cast<std::size_t>(iy) * nx + ix] / (cell * cell);
+        if (f <= 0) continue;
+        std::snprintf(buf, sizeof buf, "<rect x=\"%.9g\" y=\"%.9g\" width=\"%.9g\" height=\"%.9g\" fill=\"%s\"/>\n",
+                      lo.x + ix * cell, lo.y + iy * cell, cell, cell, ramp(f).c_str());
+        s += buf;
+      }
+    s += "</g>\n</g>\n</svg>\n";
+    return s;
+  }
   static const char* colors[] = {"#4e79a7", "#f28e2b", "#59a14f", "#e15759", "#76b7b2", "#edc948", "#b07aa1", "#9c755f"};
+  double smin = 1e300, smax = -1e300;
+  for (double v : ps.size) smin = std::min(smin, v), smax = std::max(smax, v);
   std::snprintf(buf, sizeof buf, "<g stroke=\"#222\" stroke-width=\"%.6g\">\n", 0.5 / px);
   s += buf;
   for (std::size_t i = 0; i < ps.count(); ++i) {
     const Poly_view v = ps.poly(i);
     s += "<polygon fill=\"";
-    s += ps.fitted[i] ? "#c9a227" : colors[ps.shape[i] % 8];
+    if (opt.color == "size") s += ramp(smax > smin ? (ps.size[i] - smin) / (smax - smin) : 0.5);
+    else if (opt.color == "contacts" && coordination) s += colors[std::min<std::size_t>(7, static_cast<std::size_t>((*coordination)[i]))];
+    else s += ps.fitted[i] ? "#c9a227" : colors[ps.shape[i] % 8];
     s += "\" points=\"";
     for (int k = 0; k < v.n; ++k) {
       std::snprintf(buf, sizeof buf, "%.7g,%.7g ", v[k].x, v[k].y);

@@ -246,7 +246,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   Scene sc;
   sc.path = source;
   Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
-                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh", "effects"});
+                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh", "effects", "packing_svg"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");
@@ -355,6 +355,13 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     for (std::size_t i = 0; i < es.size(); ++i)
       sc.effects.push_back(parse_effect(es[i], "effects[" + std::to_string(i) + "]", source, shape_names));
   }
+  if (o.has("packing_svg")) {
+    Obj so = o.sub("packing_svg", {"color", "max_particles"});
+    sc.packing_svg.color = so.str("color", "shape");
+    if (sc.packing_svg.color != "shape" && sc.packing_svg.color != "size" && sc.packing_svg.color != "contacts")
+      throw Input_error(source + ": packing_svg.color: must be \"shape\", \"size\" or \"contacts\"");
+    sc.packing_svg.max_particles = static_cast<std::size_t>(so.integer("max_particles", 0, 100000000L, 300000));
+  }
   sc.mesh.kernel = p.kernel;
   if (o.has("mesh")) {
     Obj mo = o.sub("mesh", {"weld_tolerance"});
@@ -399,7 +406,8 @@ bool Scene::wants_stats() const {
   return false;
 }
 bool Scene::wants_mesh() const {
-  if (!effects.empty() || wants_stats()) return true;  // effects and statistics run on the mesh
+  // Effects, statistics and colouring by contacts run on the mesh.
+  if (!effects.empty() || wants_stats() || (wants("packing.svg") && packing_svg.color == "contacts")) return true;
   for (const auto& f : mesh_output_names())
     if (wants(f)) return true;
   return false;

@@ -118,6 +118,15 @@ awk -F, 'NR > 1 && $10 < 0 { bad = 1 } END { exit bad }' "$tmp/od/particles.csv"
 awk -F, 'NR > 1 && $10 != -1 { bad = 1 } END { exit bad }' "$tmp/o/particles.csv" || { echo "FAIL: plain scene csv has coordination"; fail=1; }
 awk -F, 'NR > 1 && $2 == "rectangle" { d = ($6 % 180) - $9; if (d > 1e-6 || d < -1e-6) bad = 1 } END { exit bad }' "$tmp/od/particles.csv" ||
   { echo "FAIL: rectangle principal angle is not its rotation"; fail=1; }
+# packing.svg: colour by contacts (runs the mesh), and a heat map above its particle limit.
+sed 's|^{|{"packing_svg": {"color": "contacts"},|' "$tmp/plain.json" > "$tmp/pc.json"
+check svg-contacts 0 "mesh:" "$bin" pack "$tmp/pc.json" --out "$tmp/pc" --max-particles 200
+sed 's|^{|{"packing_svg": {"max_particles": 10},|' "$tmp/plain.json" > "$tmp/ph.json"
+check svg-heatmap 0 "" "$bin" pack "$tmp/ph.json" --out "$tmp/ph" --max-particles 200
+grep -q 'class="heatmap"' "$tmp/ph/packing.svg" && ! grep -q '<polygon' "$tmp/ph/packing.svg" ||
+  { echo "FAIL: packing.svg above its limit is not a heat map"; fail=1; }
+sed 's|^{|{"packing_svg": {"color": "red"},|' "$tmp/plain.json" > "$tmp/pb.json"
+check svg-bad-color 2 "packing_svg.color: must be" "$bin" pack "$tmp/pb.json" --out "$tmp/pb"
 # afpack stats on a packing file; per-command help with an example.
 check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
 for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do

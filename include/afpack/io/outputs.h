@@ -34,7 +34,13 @@ std::string particles_wkt(const Particle_set& ps);
 /// coordination the contact count when the mesh stage ran (`coordination` non-null), else -1.
 std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& shape_names,
                           const std::vector<int>* coordination = nullptr);
-/// SVG of the domain and particles, y up; empty string if there are more than max_particles.
-std::string packing_svg(const Domain& d, const Particle_set& ps, std::size_t max_particles = 300000);
+/// The scene's "packing_svg": {"color": "shape" | "size" | "contacts", "max_particles": N}.
+struct Packing_svg_options {
+  std::string color = "shape";         ///< shape (boundary-fitted in gold), size (viridis), contacts (per count)
+  std::size_t max_particles = 300000;  ///< above it: a heat map of the solid fraction instead
+};
+/// SVG of the domain and particles, y up. `coordination` is needed for color "contacts".
+std::string packing_svg(const Domain& d, const Particle_set& ps, const Packing_svg_options& opt = {},
+                        const std::vector<int>* coordination = nullptr);
 
 }  // namespace afpack

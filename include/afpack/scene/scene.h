@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "afpack/effects/effect.h"
+#include "afpack/io/outputs.h"
 #include "afpack/mesh/mesh.h"
 #include "afpack/packing/packing.h"
 
@@ -19,6 +20,7 @@ struct Scene {
   Domain domain;     ///< validated
   Pack_params params;
   Mesh_params mesh;                  ///< "mesh": {"weld_tolerance": t}
+  Packing_svg_options packing_svg;   ///< "packing_svg": {"color": ..., "max_particles": N}
   /// "outputs": the files to write besides report.json; "mesh" stands for every mesh
   /// file. Default: particles.wkt, particles.csv, domain.wkt, packing.svg.
   std::vector<std::string> outputs;
