@@ -102,6 +102,16 @@ Shape make_random_convex(int k, Rng& rng) {
   return finalize(pts, "random_convex");
 }
 
+Shape make_jittered_regular(int n, double jitter_deg, Rng& rng) {
+  if (n < 3) throw Input_error("regular: vertex count must be >= 3");
+  if (!(jitter_deg >= 0) || !(jitter_deg < 180.0 / n))
+    throw Input_error("regular: jitter must be >= 0 and < 180 / vertices degrees (" + std::to_string(180.0 / n) + ")");
+  std::vector<Vec2> pts(n);
+  const double t0 = 2 * detmath::pi * rng.uniform01(), v = jitter_deg * detmath::pi / 180;
+  for (int i = 0; i < n; ++i) pts[i] = unit(t0 + 2 * detmath::pi * i / n + v * (2 * rng.uniform01() - 1));
+  return finalize(pts, "regular");
+}
+
 Shape make_superellipse(double a, double b, double m, double tol, int vertices) {
   if (!(a > 0 && b > 0) || !std::isfinite(a) || !std::isfinite(b))
     throw Input_error("superellipse: semi-axes must be finite and > 0");

@@ -33,6 +33,8 @@ void Particle_source::next(Candidate& c) {
   if (spec.random_min > 0) {
     const int n = spec.random_min + static_cast<int>(m_rng.below(spec.random_max - spec.random_min + 1));
     c.ref = make_random_convex(n, m_rng);
+  } else if (spec.jitter >= 0) {
+    c.ref = make_jittered_regular(static_cast<int>(spec.ref.v.size()), spec.jitter, m_rng);
   } else {
     c.ref = spec.ref;  // vector assignment reuses capacity
   }
@@ -54,7 +56,7 @@ double smallest_inradius(const Particle_params& p) {
     if (!(s.fraction > 0)) continue;
     const double smin = s.has_size ? s.size.min : p.size.min;
     double d = HUGE_VAL;
-    if (s.random_min > 0) {
+    if (s.random_min > 0 || s.jitter >= 0) {
       continue;  // drawn anew each time: no fixed inradius
     } else {
       const Poly_view v = s.ref.view();

@@ -84,10 +84,17 @@ Shape_spec parse_shape(const json& j, const std::string& path, const std::string
   };
   in_context(src, path, [&] {
     if (type == "regular") {
-      Obj o(j, path, src, {"type", "vertices", "fraction", "size"});
+      Obj o(j, path, src, {"type", "vertices", "fraction", "size", "jitter"});
       const long n = o.integer("vertices", 3, 1000);
       s.ref = make_regular(static_cast<int>(n));
       s.name = "regular" + std::to_string(n);
+      if (o.has("jitter")) {
+        // Torres's "regular with jitter": a new polygon per particle (translation only
+        // if the rotation is fixed: the orientation is theta0's).
+        s.jitter = o.num("jitter");
+        if (!(s.jitter >= 0) || !(s.jitter < 180.0 / static_cast<double>(n)))
+          throw Input_error(src + ": " + o.field("jitter") + ": must be >= 0 and < 180 / vertices degrees");
+      }
       fraction(o);
     } else if (type == "rectangle") {
       Obj o(j, path, src, {"type", "aspect", "fraction", "size"});

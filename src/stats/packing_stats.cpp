@@ -97,7 +97,7 @@ Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh&
       fraction.push_back(sh.fraction / ftot);
       // Area at size 1 (random shapes: a regular polygon of the mean vertex count).
       area_factor.push_back(sh.random_max > 0 ? polygon_area(make_regular((sh.random_min + sh.random_max) / 2).view())
-                                              : polygon_area(sh.ref.view()));
+                                              : polygon_area(sh.ref.view()));  // jittered: the regular one
     }
   }
   if (!(hi > lo)) lo *= 0.95, hi = hi * 1.05 + 1e-300;

@@ -6,6 +6,7 @@
 
 #include "afpack/core/detmath.h"
 #include "afpack/core/error.h"
+#include "afpack/core/rng.h"
 #include "afpack/core/shape.h"
 #include "afpack/geometry/hull.h"
 
@@ -122,4 +123,32 @@ TEST(Shape, TransformRotatesAndScalesAboutCentroid) {
   }
   transform_shape(s, 0.0, 3.0, 0.5, out);  // two factors: area scales by l1*l2
   EXPECT_NEAR(polygon_area({out.data(), 5}), 1.5 * polygon_area(s.view()), 1e-13);
+}
+
+// Torres's regular mode: consecutive vertices span 2 pi / n +- 2 v on the generating
+// circle, so edge lengths (chords, scaled alike) lie within [sin(pi/n - v), sin(pi/n + v)]
+// of each other; v = 0 is the regular polygon; v >= 180 / n is refused.
+TEST(Shape, JitteredRegularStaysWithinItsJitter) {
+  Rng rng(3);
+  for (int n : {5, 7, 20}) {
+    const double v = 5 * M_PI / 180;
+    const double bound = std::sin(M_PI / n + v) / std::sin(M_PI / n - v);
+    double widest = 1;
+    for (int k = 0; k < 200; ++k) {
+      const Shape s = make_jittered_regular(n, 5, rng);
+      ASSERT_EQ(s.v.size(), static_cast<std::size_t>(n));
+      double lo = 1e300, hi = 0;
+      for (int i = 0; i < n; ++i) {
+        const double e = norm(s.v[(i + 1) % n] - s.v[i]);
+        lo = std::min(lo, e), hi = std::max(hi, e);
+      }
+      EXPECT_LE(hi / lo, bound * (1 + 1e-12));
+      widest = std::max(widest, hi / lo);
+      EXPECT_NEAR(circumradius(s.view()), 1.0, 1e-12);
+    }
+    EXPECT_GT(widest, 1.0 + 0.3 * (bound - 1));  // the jitter is really there
+    const Shape r = make_jittered_regular(n, 0, rng);
+    for (int i = 0; i < n; ++i) EXPECT_NEAR(norm(r.v[(i + 1) % n] - r.v[i]), 2 * std::sin(M_PI / n), 1e-12);
+  }
+  EXPECT_THROW(make_jittered_regular(5, 36, rng), Input_error);
 }

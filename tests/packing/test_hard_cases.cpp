@@ -23,7 +23,7 @@ const std::vector<std::string> cases = {
     "lattice_squares", "lattice_squares_sizes", "honeycomb_box", "honeycomb_hexagon", "squares45", "triangles",
     "far_offset", "micro_scale", "macro_scale", "size_ratio5", "bimodal", "slivers", "circles64", "grazing_loci",
     "collinear_vertices", "tiny_edge", "slit", "hole_touching_outer", "holes_touching", "l_shape",
-    "horseshoe_domain", "float_radius_regression", "c_hole", "elongated_wide_sizes"};
+    "horseshoe_domain", "float_radius_regression", "c_hole", "elongated_wide_sizes", "jitter_regular"};
 
 struct Param {
   std::string scene, method;

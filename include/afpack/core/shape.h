@@ -26,6 +26,10 @@ Shape make_from_points(const std::vector<Vec2>& pts, const std::string& field);
 /// Torres §3.1: k points at random angles on a circle, joined in CCW order. Draws are
 /// repeated until the polygon holds at least 5% of the circle's area (no slivers).
 Shape make_random_convex(int k, Rng& rng);
+/// Torres's regular mode: theta0 uniform, vertex i at theta0 + 2 pi i / n plus a uniform
+/// jitter in [-v, v] degrees, on the unit circle; v < 180 / n keeps the vertex order.
+/// Recentred and scaled like every Shape (area centroid at the origin, circumradius 1).
+Shape make_jittered_regular(int n, double jitter_deg, Rng& rng);
 /// Superellipse |x/a|^m + |y/b|^m = 1 (Xia Eq. 14), m >= 1, sampled adaptively until
 /// every chord's height is <= tol (relative to the circumscribed radius); or, with
 /// vertices > 0, with that many points uniform in the parameter.

@@ -15,6 +15,7 @@ struct Shape_spec {
   Shape ref;             ///< fixed reference shape (unused for random_convex)
   int random_min = 0;    ///< random_convex: vertex count range (0 = fixed shape)
   int random_max = 0;
+  double jitter = -1;    ///< regular with jitter (degrees): drawn anew each time (Torres); < 0: off
   double fraction = 1;   ///< number fraction; normalised over all shapes
   bool has_size = false; ///< own size distribution instead of Particle_params::size
   Distribution size;
