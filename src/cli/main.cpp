@@ -9,6 +9,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "afpack/core/error.h"
@@ -98,8 +99,11 @@ long parse_long(const std::string& s, const std::string& what, long lo, long hi)
   return v;
 }
 
-// Packs, writes the particles and the domain as WKT text, reads both back and runs the
-// exact verifier on them: the figures describe what was written, not what was in memory.
+// Packs, builds the particles' and the domain's WKT, and runs the exact verifier. The
+// WKT holds the shortest decimal that reads back to each double (format_double), so the
+// in-memory doubles are exactly the files' values (tests/packing/test_verify.cpp checks
+// that on a large packing): the verifier checks those, on a second thread while the text
+// is built, and the figures still describe what was written.
 struct Run {
   Packing packing;
   std::string wkt, domain_wkt;
@@ -108,11 +112,21 @@ struct Run {
 Run pack_and_certify(const Scene& sc) {
   Run r;
   r.packing = pack(sc.domain, sc.params);
-  r.wkt = particles_wkt(r.packing.particles);
+  const Particle_set& ps = r.packing.particles;
+  std::vector<Ring> rings(ps.count());
+  for (std::size_t i = 0; i < ps.count(); ++i) rings[i].assign(ps.poly(i).p, ps.poly(i).p + ps.poly(i).n);
+  std::exception_ptr failed;
+  std::thread verifier([&] {
+    try {
+      r.verify = verify_packing(sc.domain, rings);
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  });
+  r.wkt = particles_wkt(ps);
   r.domain_wkt = to_wkt(sc.domain) + "\n";
-  Domain back = parse_wkt_domain(r.domain_wkt, "domain.wkt");
-  back.validate("domain.wkt");
-  r.verify = verify_packing(back, parse_wkt_particles(r.wkt, "particles.wkt"));
+  verifier.join();
+  if (failed) std::rethrow_exception(failed);
   return r;
 }
 

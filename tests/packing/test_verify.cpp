@@ -1,6 +1,8 @@
 // The exact verifier must catch each violation kind (and accept touching).
 #include <gtest/gtest.h>
 
+#include "afpack/core/shape.h"
+#include "afpack/io/outputs.h"
 #include "afpack/io/wkt.h"
 #include "afpack/packing/packing.h"
 
@@ -45,4 +47,39 @@ TEST(ParticleSet, StoredRadiusNeverBelowTheTrueOne) {  // regression: float roun
     ps.add({tri, 3}, {0, 0}, 1, 0, 0, false, r);
     ASSERT_GE(static_cast<double>(ps.radius.back()), r) << i;
   }
+}
+
+// The CLI verifies the in-memory doubles instead of reading its own files back; that is
+// sound because the written WKT reads back to exactly those doubles. Checked here once on
+// a large packing (1e5 particles) and its domain.
+TEST(Verify, WrittenWktReadsBackToTheSameDoubles) {
+  Domain d;
+  d.regions.push_back({{{0, 0}, {575, 0}, {575, 575}, {0, 575}}, {{{200, 200}, {200, 260}, {260, 260}, {260, 200}}}});
+  d.validate("test");
+  Pack_params p;
+  Shape_spec hex;
+  hex.name = "regular6";
+  hex.ref = make_regular(6);
+  p.particles.shapes.push_back(hex);
+  p.method = "open";
+  p.kernel = Kernel_mode::fast;
+  p.max_particles = 100000;
+  const Packing pk = pack(d, p);
+  ASSERT_GT(pk.particles.count(), 50000u);
+  const std::vector<Ring> back = parse_wkt_particles(particles_wkt(pk.particles), "particles.wkt");
+  ASSERT_EQ(back.size(), pk.particles.count());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < back.size(); ++i) {
+    const Poly_view v = pk.particles.poly(i);
+    ASSERT_EQ(back[i].size(), static_cast<std::size_t>(v.n));
+    for (int k = 0; k < v.n; ++k) differ += !(back[i][k] == v[k]);
+  }
+  EXPECT_EQ(differ, 0u);
+  Domain db = parse_wkt_domain(to_wkt(d) + "\n", "domain.wkt");
+  db.validate("domain.wkt");
+  ASSERT_EQ(db.regions.size(), 1u);
+  EXPECT_EQ(db.regions[0].outer.size(), d.regions[0].outer.size());
+  for (std::size_t k = 0; k < d.regions[0].outer.size(); ++k) EXPECT_TRUE(db.regions[0].outer[k] == d.regions[0].outer[k]);
+  ASSERT_EQ(db.regions[0].holes.size(), 1u);
+  for (std::size_t k = 0; k < d.regions[0].holes[0].size(); ++k) EXPECT_TRUE(db.regions[0].holes[0][k] == d.regions[0].holes[0][k]);
 }
