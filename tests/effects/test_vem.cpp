@@ -163,3 +163,32 @@ TEST(Vem, BadEffectFieldsNameTheField) {
 }
 
 }  // namespace
+
+namespace {
+
+// A mesh that cannot be solved on is an error naming the cell and why.
+TEST(Vem, ZeroAreaCellIsAnErrorNamingIt) {
+  const Domain d = box_domain(0, 0, 1, 1);
+  Polygon_list ps;
+  ps.add(box(0, 0, 0.5, 1));
+  ps.add(box(0.5, 0, 1, 1));
+  Mesh m = build_mesh(d, ps);
+  ASSERT_EQ(m.voids, 0u);
+  m.area[1] = 0;  // as a degenerate cell would have
+  Vem_problem p;
+  p.k.assign(m.cells(), 1);
+  p.fixed.assign(m.points.size(), 1);
+  p.g.assign(m.points.size(), 0);
+  p.fixed[0] = 0;
+  try {
+    solve_vem(m, p);
+    FAIL() << "no error";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cell 1 (particle 1) has zero area"), std::string::npos) << e.what();
+  }
+  p.fixed.assign(m.points.size(), 0);
+  m.area[1] = 0.5;
+  EXPECT_THROW(solve_vem(m, p), Input_error);  // nothing fixed: no unique solution
+}
+
+}  // namespace
