@@ -2,6 +2,7 @@
 // for verify, certified), 1 violations found, 2 bad input.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
@@ -35,11 +36,12 @@ const char* usage =
     "\n"
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
-    "              [--method open|closed] [--json] [--quiet]\n"
+    "              [--method open|closed] [--time-limit S] [--json] [--quiet]\n"
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
     "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
     "      atomically; prints a summary (--json: the full report); on a terminal a progress line on\n"
-    "      stderr (--quiet: none). Exit 0, or 1 if the exact verifier finds a\n"
+    "      stderr (--quiet: none). --time-limit S stops the packing after S seconds with a certified\n"
+    "      partial packing, marked \"complete\": false in the report. Exit 0, or 1 if the exact verifier finds a\n"
     "      violation in the written packing, 2 on bad input. Example:\n"
     "        afpack pack data/default.json --out out/default\n"
     "  afpack mesh --domain D.wkt --particles P.wkt --out DIR [--weld-tolerance T]\n"
@@ -322,7 +324,7 @@ int cmd_pack(int argc, char** argv) {
            av.end());
   argc = static_cast<int>(av.size());
   argv = av.data();
-  const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles", "--method"});
+  const Args a = parse_args(argc, argv, 2, {"--out", "--seed", "--kernel", "--max-particles", "--method", "--time-limit"});
   if (a.pos.size() != 1) throw Input_error("pack: expected one scene file (see afpack --help)");
   const std::string* out = a.get("--out");
   if (!out) throw Input_error("pack: --out DIR is required");
@@ -335,6 +337,12 @@ int cmd_pack(int argc, char** argv) {
     sc.params.method = *m;
   }
 
+  if (const auto* t = a.get("--time-limit")) {
+    char* e = nullptr;
+    sc.params.time_limit_s = std::strtod(t->c_str(), &e);
+    if (t->empty() || *e || !(sc.params.time_limit_s > 0) || !std::isfinite(sc.params.time_limit_s))
+      throw Input_error("--time-limit: '" + *t + "' is not a number of seconds > 0");
+  }
   Staged_output stage(*out);  // fails early if DIR cannot be created
   // Progress on stderr only when it is a terminal (never in pipes or CI logs).
   const bool progress = !quiet && ::isatty(2);
@@ -406,6 +414,11 @@ int cmd_pack(int argc, char** argv) {
   const bool limit = static_cast<long>(pk.particles.count()) >= sc.params.max_particles;
   const bool room_left = vr.led_radius >= rmin * (1 + room_resolution);
   r["room_left"] = room_left;
+  // Incomplete: stopped by --time-limit (the partial packing is certified like any other).
+  r["complete"] = !st.time_limited;
+  if (st.time_limited)
+    std::cerr << "afpack: warning: --time-limit reached: the packing stopped after " << st.time_s << " s with "
+              << pk.particles.count() << " particles (report.json: \"complete\": false)\n";
   r["smallest_circumradius"] = rmin;
   if (room_left)
     std::cerr << "afpack: warning: room is left: an empty disc of radius " << vr.led_radius << " at ("

@@ -414,6 +414,11 @@ Packing Front_packer<K>::run() {
     int failures = 0;
     for (; (long)m_out.particles.count() < m_p.max_particles; ++it) {
       if (it > cap) { m_out.stats.iteration_cap = true; break; }
+      if (m_p.time_limit_s > 0 && (it & 255) == 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > m_p.time_limit_s) {
+        m_out.stats.time_limited = true;
+        break;
+      }
       const int dn = next_segment();
       if (dn < 0) break;
       const int d = m_nodes[dn].elem, e_node = m_nodes[dn].next, e = m_nodes[e_node].elem;
@@ -546,7 +551,7 @@ Packing Front_packer<K>::run() {
       m_cursor = from;
     }
     }
-    if ((long)m_out.particles.count() >= m_p.max_particles || m_out.stats.iteration_cap) break;
+    if ((long)m_out.particles.count() >= m_p.max_particles || m_out.stats.iteration_cap || m_out.stats.time_limited) break;
     if (!reseed(cand)) break;
     started = true;
   }

@@ -127,6 +127,11 @@ grep -q 'class="heatmap"' "$tmp/ph/packing.svg" && ! grep -q '<polygon' "$tmp/ph
   { echo "FAIL: packing.svg above its limit is not a heat map"; fail=1; }
 sed 's|^{|{"packing_svg": {"color": "red"},|' "$tmp/plain.json" > "$tmp/pb.json"
 check svg-bad-color 2 "packing_svg.color: must be" "$bin" pack "$tmp/pb.json" --out "$tmp/pb"
+# --time-limit: a certified partial packing marked incomplete; a bad value is exit 2.
+check time-limit 0 '"complete": false' "$bin" pack "$data/bench_box_1e5.json" --out "$tmp/tl" --time-limit 0.05 --json
+grep -q '"certified": true' "$tmp/tl/report.json" || { echo "FAIL: time-limited packing not certified"; fail=1; }
+check time-limit-bad 2 "--time-limit: 'soon' is not a number" "$bin" pack "$tmp/plain.json" --out "$tmp/tlb" --time-limit soon
+grep -q '"complete": true' "$tmp/o/report.json" || { echo "FAIL: a full packing is not marked complete"; fail=1; }
 # afpack stats on a packing file; per-command help with an example.
 check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
 for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do

@@ -43,6 +43,9 @@ struct Pack_params {
   /// Called every 4096 placements with the particles placed and the area fraction they
   /// cover (the CLI's progress bar); never changes the packing.
   std::function<void(long placed, double area_fraction)> progress;
+  /// Seconds after which the packing stops cleanly with what it has (0: no limit); the
+  /// result is certified like any other and marked incomplete (Pack_stats::time_limited).
+  double time_limit_s = 0;
 };
 
 /// Placed particles, stored flat (no per-particle allocation).
@@ -80,6 +83,7 @@ struct Pack_stats {
   long room_evaluations = 0;    ///< clearance evaluations of those searches
   double room_time_s = 0;       ///< time in those searches (part of time_s)
   bool room_left = false;       ///< the pass gave up with room left (should never happen)
+  bool time_limited = false;    ///< stopped by Pack_params::time_limit_s
   double time_s = 0;
 };
 
