@@ -1,38 +1,108 @@
 #include "afpack/io/outputs.h"
 
-#include "afpack/core/shape.h"
-
+#include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include "afpack/core/error.h"
+#include "afpack/core/shape.h"
 #include "afpack/io/wkt.h"
 
 namespace afpack {
 
+namespace {
+
+// On SIGINT or SIGTERM the staging directory is removed (unlink and rmdir are
+// async-signal-safe; the paths are kept in fixed buffers), then the signal's default
+// action runs. The commit's renames run with both signals blocked, so the previous
+// output is either still in place or fully replaced.
+constexpr int max_staged = 256, max_path = 4096;
+char g_stage[max_path];
+char g_files[max_staged][max_path];
+volatile std::sig_atomic_t g_nfiles = 0, g_armed = 0;
+
+void copy_path(char* dst, const std::string& src) {
+  const std::size_t n = std::min<std::size_t>(src.size(), max_path - 1);
+  std::memcpy(dst, src.data(), n);
+  dst[n] = 0;
+}
+
+extern "C" void on_signal(int sig) {
+  if (g_armed) {
+    for (int i = 0; i < g_nfiles; ++i) ::unlink(g_files[i]);
+    ::rmdir(g_stage);
+  }
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+
+void arm(const std::string& stage) {
+  g_armed = 0;
+  copy_path(g_stage, stage);
+  g_nfiles = 0;
+  g_armed = 1;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+// Registers both the file and its temporary name before either exists.
+void register_staged(const std::string& path, const std::string& tmp) {
+  if (g_nfiles + 2 > max_staged) return;
+  copy_path(g_files[g_nfiles], tmp);
+  copy_path(g_files[g_nfiles + 1], path);
+  g_nfiles = g_nfiles + 2;
+}
+
+struct Block_signals {
+  sigset_t old;
+  Block_signals() {
+    sigset_t s;
+    sigemptyset(&s);
+    sigaddset(&s, SIGINT);
+    sigaddset(&s, SIGTERM);
+    sigprocmask(SIG_BLOCK, &s, &old);
+  }
+  ~Block_signals() { sigprocmask(SIG_SETMASK, &old, nullptr); }
+};
+
+}  // namespace
+
 namespace fs = std::filesystem;
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+void write_file_atomic(const std::string& path, const std::string& content, const std::string& shown) {
+  // POSIX calls so that a failure names the OS error (a file size limit, a full disk, a
+  // read-only target); the temporary file is removed and the target left as it was.
+  const std::string& name = shown.empty() ? path : shown;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    if (!f) throw Input_error(path + ": cannot write file");
-    f.write(content.data(), static_cast<std::streamsize>(content.size()));
-    f.flush();
-    if (!f) {
-      std::remove(tmp.c_str());
-      throw Input_error(path + ": write failed");
+  if (!shown.empty()) register_staged(path, tmp);
+  auto fail = [&](const char* what, int err) {
+    ::unlink(tmp.c_str());
+    throw Input_error(name + ": " + what + " (" + std::strerror(err) + ")");
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot write file", errno);
+  const char* p = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      fail("write failed", err);
     }
+    p += n, left -= static_cast<std::size_t>(n);
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Input_error(path + ": cannot rename temporary file into place");
-  }
+  if (::close(fd) != 0) fail("write failed", errno);
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename the temporary file into place", errno);
 }
 
 Staged_output::Staged_output(std::string dir) : m_dir(std::move(dir)) {
@@ -42,6 +112,7 @@ Staged_output::Staged_output(std::string dir) : m_dir(std::move(dir)) {
   fs::remove_all(m_stage, ec);
   const fs::path parent = fs::path(m_dir).parent_path();
   if (!parent.empty()) fs::create_directories(parent, ec);
+  arm(m_stage);
   if (!fs::create_directory(m_stage, ec) || ec)
     throw Input_error(m_dir + ": cannot create output directory (" + ec.message() + ")");
 }
@@ -54,11 +125,12 @@ Staged_output::~Staged_output() {
 }
 
 void Staged_output::add(const std::string& name, const std::string& content) {
-  write_file_atomic(m_stage + "/" + name, content);
+  write_file_atomic(m_stage + "/" + name, content, m_dir + "/" + name);
   m_names.push_back(name);
 }
 
 void Staged_output::commit() {
+  const Block_signals blocked;  // the renames complete, or do not start
   std::error_code ec;
   const std::string old = m_dir + ".old." + std::to_string(::getpid());
   const bool had = fs::exists(m_dir, ec);
@@ -71,6 +143,7 @@ void Staged_output::commit() {
     throw Input_error(m_dir + ": cannot move the output into place");
   }
   m_done = true;
+  g_armed = 0;  // the stage is the output now
   if (had) fs::remove_all(old, ec);
 }
 

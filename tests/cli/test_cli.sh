@@ -132,6 +132,28 @@ check time-limit 0 '"complete": false' "$bin" pack "$data/bench_box_1e5.json" --
 grep -q '"certified": true' "$tmp/tl/report.json" || { echo "FAIL: time-limited packing not certified"; fail=1; }
 check time-limit-bad 2 "--time-limit: 'soon' is not a number" "$bin" pack "$tmp/plain.json" --out "$tmp/tlb" --time-limit soon
 grep -q '"complete": true' "$tmp/o/report.json" || { echo "FAIL: a full packing is not marked complete"; fail=1; }
+# SIGINT / SIGTERM at several points of a real run: the previous output stays as it was
+# (or, if the run had finished, is fully replaced) and no staging directory is left.
+"$bin" pack "$data/bench_box_1e5.json" --out "$tmp/sg" --max-particles 20000 > /dev/null 2>&1
+cp "$tmp/sg/particles.wkt" "$tmp/sg_before.wkt"
+for sig in INT TERM; do
+  for delay in 0.05 0.3 0.6 1.0 1.5; do
+    "$bin" pack "$data/bench_box_1e5.json" --out "$tmp/sg" --seed 7 > /dev/null 2>&1 &
+    pid=$!
+    sleep "$delay"; kill -s "$sig" "$pid" 2> /dev/null; wait "$pid" 2> /dev/null
+    ls -d "$tmp"/sg.partial.* "$tmp"/sg.old.* > /dev/null 2>&1 && { echo "FAIL: SIG$sig at $delay s left a staging directory"; fail=1; }
+    if ! cmp -s "$tmp/sg/particles.wkt" "$tmp/sg_before.wkt"; then
+      grep -q '"complete": true' "$tmp/sg/report.json" || { echo "FAIL: SIG$sig at $delay s left a changed, incomplete output"; fail=1; }
+      "$bin" pack "$data/bench_box_1e5.json" --out "$tmp/sg" --max-particles 20000 > /dev/null 2>&1
+    fi
+  done
+done
+# A write that fails (file size limit, SIGXFSZ ignored): exit 2 naming the file and the OS
+# error; the previous output intact.
+out="$(trap '' XFSZ; ulimit -f 20; "$bin" pack "$data/default.json" --out "$tmp/sg" --seed 3 2>&1)"; rc=$?
+[ "$rc" = 2 ] && grep -q "sg/.*: write failed (File too large)" <<<"$out" || { echo "FAIL: failing write: exit $rc: $out"; fail=1; }
+cmp -s "$tmp/sg/particles.wkt" "$tmp/sg_before.wkt" || { echo "FAIL: a failed write changed the previous output"; fail=1; }
+ls -d "$tmp"/sg.partial.* > /dev/null 2>&1 && { echo "FAIL: a failed write left a staging directory"; fail=1; }
 # afpack stats on a packing file; per-command help with an example.
 check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
 for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do

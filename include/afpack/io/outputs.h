@@ -26,7 +26,8 @@ class Staged_output {
 };
 
 /// Writes `content` to `path` via a temporary file in the same directory and rename.
-void write_file_atomic(const std::string& path, const std::string& content);
+/// Errors name `shown` (default: path) and the OS error.
+void write_file_atomic(const std::string& path, const std::string& content, const std::string& shown = {});
 
 std::string particles_wkt(const Particle_set& ps);
 /// Columns id,shape,cx,cy,size,angle,vertices,boundary_fitted,principal_angle,coordination:
