@@ -468,6 +468,33 @@ int cmd_pack(int argc, char** argv) {
   return vr.certified() ? 0 : 1;
 }
 
+// A packing file for `mesh` and `stats`: the domain and particles read, validated and
+// verified exactly; an uncertified packing prints the verifier's report and is refused.
+struct Packing_file {
+  Domain domain;
+  std::vector<Ring> rings;
+  Verify_report verify;
+  Polygon_list particles;
+  nlohmann::ordered_json report;  ///< domain, particles_file, particles, stages
+};
+bool load_certified(const std::string& d, const std::string& p, const char* refused, Packing_file& f) {
+  f.domain = parse_wkt_domain(read_file(d), d);
+  f.domain.validate(d);
+  f.rings = parse_wkt_particles(read_file(p), p);
+  f.verify = verify_packing(f.domain, f.rings);
+  if (!f.verify.certified()) {
+    std::cout << f.verify.to_json() << "\n";
+    std::cerr << "afpack: error: " << p << ": the packing is not certified (see the violations above)" << refused << "\n";
+    return false;
+  }
+  for (const Ring& r : f.rings) f.particles.add(r);
+  f.report["domain"] = d;
+  f.report["particles_file"] = p;
+  f.report["particles"] = f.rings.size();
+  f.report["stages"] = nlohmann::ordered_json::array();
+  return true;
+}
+
 int cmd_mesh(int argc, char** argv) {
   const Args a = parse_args(argc, argv, 2, {"--domain", "--particles", "--out", "--weld-tolerance", "--kernel"});
   const std::string *d = a.get("--domain"), *p = a.get("--particles"), *out = a.get("--out");
@@ -482,26 +509,13 @@ int cmd_mesh(int argc, char** argv) {
   }
   if (const auto* k = a.get("--kernel")) mp.kernel = parse_kernel_mode(*k, "--kernel");
   Staged_output stage(*out);
-  Domain dom = parse_wkt_domain(read_file(*d), *d);
-  dom.validate(*d);
-  const std::vector<Ring> rings = parse_wkt_particles(read_file(*p), *p);
-  const Verify_report vr = verify_packing(dom, rings);
-  if (!vr.certified()) {
-    std::cout << vr.to_json() << "\n";
-    std::cerr << "afpack: error: " << *p << ": the packing is not certified (see the violations above); not meshed\n";
-    return 1;
-  }
-  Polygon_list pl;
-  for (const Ring& r : rings) pl.add(r);
-  nlohmann::ordered_json r;
-  r["domain"] = *d;
-  r["particles_file"] = *p;
-  r["particles"] = rings.size();
-  r["verify"] = nlohmann::ordered_json::parse(vr.to_json());
-  r["stages"] = nlohmann::ordered_json::array();
-  r["stages"].push_back({{"name", "verify"}, {"time_s", vr.time_s}});
+  Packing_file f;
+  if (!load_certified(*d, *p, "; not meshed", f)) return 1;
+  nlohmann::ordered_json& r = f.report;
+  r["verify"] = nlohmann::ordered_json::parse(f.verify.to_json());
+  r["stages"].push_back({{"name", "verify"}, {"time_s", f.verify.time_s}});
   Medium_request q;
-  q.domain = &dom, q.particles = &pl, q.mesh = mp;
+  q.domain = &f.domain, q.particles = &f.particles, q.mesh = mp;
   q.wants = [](const std::string& f) {
     return std::find(mesh_output_names().begin(), mesh_output_names().end(), f) != mesh_output_names().end();
   };
@@ -517,26 +531,13 @@ int cmd_stats(int argc, char** argv) {
   const std::string *d = a.get("--domain"), *p = a.get("--particles"), *out = a.get("--out");
   if (!d || !p || !a.pos.empty())
     throw Input_error("stats: expected --domain D.wkt --particles P.wkt [--out DIR] (see afpack --help)");
-  Domain dom = parse_wkt_domain(read_file(*d), *d);
-  dom.validate(*d);
-  const std::vector<Ring> rings = parse_wkt_particles(read_file(*p), *p);
-  const Verify_report vr = verify_packing(dom, rings);
-  if (!vr.certified()) {
-    std::cout << vr.to_json() << "\n";
-    std::cerr << "afpack: error: " << *p << ": the packing is not certified (see the violations above)\n";
-    return 1;
-  }
-  Polygon_list pl;
-  for (const Ring& r : rings) pl.add(r);
-  nlohmann::ordered_json r;
-  r["domain"] = *d;
-  r["particles_file"] = *p;
-  r["particles"] = rings.size();
-  r["stages"] = nlohmann::ordered_json::array();
+  Packing_file f;
+  if (!load_certified(*d, *p, "", f)) return 1;
+  nlohmann::ordered_json& r = f.report;
   // Without --out the files are staged in a scratch directory that is never committed.
   Staged_output scratch_or_out(out ? *out : std::string("/tmp/afpack-stats.") + std::to_string(::getpid()));
   Medium_request q;
-  q.domain = &dom, q.particles = &pl, q.stats = true;
+  q.domain = &f.domain, q.particles = &f.particles, q.stats = true;
   q.wants = [&](const std::string& f) {
     return out && std::find(stats_output_names().begin(), stats_output_names().end(), f) != stats_output_names().end();
   };
