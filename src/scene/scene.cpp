@@ -3,11 +3,15 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <set>
 #include <sstream>
 
 #include "afpack/core/detmath.h"
+#include "afpack/core/shape.h"
 #include "afpack/core/error.h"
 #include "afpack/io/wkt.h"
 #include "afpack/scene/json_fields.h"
@@ -235,6 +239,81 @@ std::string read_file(const std::string& path) {
   return ss.str();
 }
 
+// ---- limits: checked before any work, each naming the field to change --------------
+// Coordinates: the double filters' error bounds (Higham's gamma_n, Shewchuk's static
+// bounds) need products of coordinates far from overflow, and a tolerance of 16 ulps of
+// the coordinates must stay small against the particles.
+constexpr double max_coordinate = 1e15;
+constexpr double min_size_over_coordinates = 1e-10;  // ulp(x) is 2.2e-16 |x|: 1e6 ulps per size
+constexpr std::size_t max_ring_vertices = 10000000, max_particle_vertices = 1000;
+constexpr double bytes_per_particle = 800, bytes_per_particle_mesh = 1700;  // measured peaks (README)
+
+std::string num_g(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+void check_limits(const Scene& sc, bool max_given) {
+  const std::string& src = sc.path;
+  double cmax = 0;
+  std::size_t total = 0;
+  for (std::size_t g = 0; g < sc.domain.regions.size(); ++g) {
+    const Region& reg = sc.domain.regions[g];
+    for (std::size_t k = 0; k <= reg.holes.size(); ++k) {
+      const Ring& r = k == 0 ? reg.outer : reg.holes[k - 1];
+      total += r.size();
+      if (r.size() > max_ring_vertices)
+        throw Input_error(src + ": domain: polygon " + std::to_string(g) + (k ? " hole " + std::to_string(k - 1) : " outer ring") +
+                          " has " + std::to_string(r.size()) + " vertices, more than the limit of " +
+                          std::to_string(max_ring_vertices));
+      for (std::size_t v = 0; v < r.size(); ++v) {
+        const double c = std::max(std::abs(r[v].x), std::abs(r[v].y));
+        if (c > max_coordinate)
+          throw Input_error(src + ": domain: polygon " + std::to_string(g) + (k ? " hole " + std::to_string(k - 1) : " outer ring") +
+                            " vertex " + std::to_string(v) + " has a coordinate of " + num_g(c) +
+                            ", beyond +-1e15 where the double filters' error bounds hold (shift or scale the domain)");
+        cmax = std::max(cmax, c);
+      }
+    }
+  }
+  if (total > max_ring_vertices)
+    throw Input_error(src + ": domain: " + std::to_string(total) + " boundary vertices, more than the limit of " +
+                      std::to_string(max_ring_vertices));
+  const Particle_params& pp = sc.params.particles;
+  // (A size range larger than the domain is not refused here: smaller draws may fit, and
+  // a scene where none fits ends with the error naming both inradii.)
+  double smin = HUGE_VAL, amin = HUGE_VAL;
+  for (std::size_t i = 0; i < pp.shapes.size(); ++i) {
+    const Shape_spec& sh = pp.shapes[i];
+    const std::string f = src + ": particles.shapes[" + std::to_string(i) + "]";
+    if (sh.ref.v.size() > max_particle_vertices || sh.random_max > static_cast<int>(max_particle_vertices))
+      throw Input_error(f + ": more than " + std::to_string(max_particle_vertices) + " vertices per particle");
+    const Distribution& d = sh.has_size ? sh.size : pp.size;
+    smin = std::min(smin, d.min);
+    const double unit_area = sh.random_max > 0 || sh.ref.v.size() < 3 ? 0.05 * 3.14159 : polygon_area(sh.ref.view());
+    amin = std::min(amin, unit_area * d.min * d.min);
+  }
+  if (smin < min_size_over_coordinates * cmax)
+    throw Input_error(src + ": particles.size: the smallest size " + num_g(smin) + " is below 1e-10 of the largest coordinate (" +
+                      num_g(cmax) + "): the coordinates cannot resolve such particles (shift the domain towards the origin or use larger sizes)");
+  // Memory: the particles the run can place (the limit, or what the area holds at most),
+  // times the measured peak per particle, against the machine's memory.
+  const double fit = std::min(static_cast<double>(sc.params.max_particles), sc.domain.area() / std::max(amin, 1e-300));
+  const bool mesh = sc.wants_mesh();
+  const double need = fit * (bytes_per_particle + (mesh ? bytes_per_particle_mesh : 0)) + 64e6;
+  const double have = static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGE_SIZE));
+  if (have > 0 && need > have) {
+    char b[400];
+    std::snprintf(b, sizeof b,
+                  "%s: max_particles: the run may place %.3g particles and needs about %.1f GB (%.0f B per particle%s), "
+                  "more than this machine's %.1f GB; lower max_particles%s",
+                  src.c_str(), fit, need / 1e9, bytes_per_particle + (mesh ? bytes_per_particle_mesh : 0),
+                  mesh ? " with the mesh" : "", have / 1e9, max_given ? "" : " (default 1000000)");
+    throw Input_error(b);
+  }
+}
+
 Scene parse_scene(const std::string& text, const std::string& source, const std::string& base_dir) {
   json j;
   try {
@@ -369,6 +448,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
       throw Input_error(source + ": packing_svg.color: must be \"shape\", \"size\" or \"contacts\"");
     sc.packing_svg.max_particles = static_cast<std::size_t>(so.integer("max_particles", 0, 100000000L, 300000));
   }
+  check_limits(sc, o.has("max_particles"));
   sc.mesh.kernel = p.kernel;
   if (o.has("mesh")) {
     Obj mo = o.sub("mesh", {"weld_tolerance"});

@@ -154,6 +154,20 @@ out="$(trap '' XFSZ; ulimit -f 20; "$bin" pack "$data/default.json" --out "$tmp/
 [ "$rc" = 2 ] && grep -q "sg/.*: write failed (File too large)" <<<"$out" || { echo "FAIL: failing write: exit $rc: $out"; fail=1; }
 cmp -s "$tmp/sg/particles.wkt" "$tmp/sg_before.wkt" || { echo "FAIL: a failed write changed the previous output"; fail=1; }
 ls -d "$tmp"/sg.partial.* > /dev/null 2>&1 && { echo "FAIL: a failed write left a staging directory"; fail=1; }
+# Limits, each exit 2 before any work, naming the field.
+cat > "$tmp/far.json" <<'JSON'
+{"domain": {"wkt": "POLYGON((1e16 0, 1.0000000001e16 0, 1.0000000001e16 1e6, 1e16 1e6, 1e16 0))"}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 1}}}
+JSON
+check limit-coordinates 2 "vertex 0 has a coordinate of 1e+16, beyond +-1e15" "$bin" pack "$tmp/far.json" --out "$tmp/lim"
+cat > "$tmp/tiny.json" <<'JSON'
+{"domain": {"type": "rectangle", "width": 1e7, "height": 1e7}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 1e-5}}}
+JSON
+check limit-size 2 "particles.size: the smallest size 1e-05 is below 1e-10 of the largest coordinate" "$bin" pack "$tmp/tiny.json" --out "$tmp/lim"
+cat > "$tmp/mem.json" <<'JSON'
+{"domain": {"type": "rectangle", "width": 1e5, "height": 1e5}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 1}}, "max_particles": 100000000, "outputs": ["mesh"]}
+JSON
+check limit-memory 2 "max_particles: the run may place 1e+08 particles and needs about" "$bin" pack "$tmp/mem.json" --out "$tmp/lim"
+[ ! -e "$tmp/lim" ] || { echo "FAIL: a refused scene wrote $tmp/lim"; fail=1; }
 # afpack stats on a packing file; per-command help with an example.
 check stats-cmd 0 '"fabric_anisotropy"' "$bin" stats --domain "$tmp/od/domain.wkt" --particles "$tmp/od/particles.wkt" --out "$tmp/st"
 for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu stats.json; do
