@@ -76,11 +76,13 @@ Box ring_box(const Ring_table& t, int r, double grow) {
   return b;
 }
 
-// Vertex v against the edge starting at w and against w itself.
-void test_vertex(const Ring_table& t, std::uint32_t v, std::uint32_t w, double T, std::vector<Contact_feature>& out) {
+// Vertex v against the edge starting at w and, with `vertices`, against w itself (each
+// vertex pair is tested from one side only).
+void test_vertex(const Ring_table& t, std::uint32_t v, std::uint32_t w, double T, bool vertices,
+                 std::vector<Contact_feature>& out) {
   const Vec2 p = t.pos[v], a = t.pos[w], b = t.pos[t.next(w)];
   double d2 = 0;
-  if (near_vertex(p, a, T, d2)) {
+  if (vertices && near_vertex(p, a, T, d2)) {
     Contact_feature f;
     f.v = std::min(v, w), f.w = std::max(v, w);
     f.ring_v = t.ring_of[f.v], f.ring_w = t.ring_of[f.w];
@@ -182,21 +184,8 @@ std::vector<Contact_feature> find_features(const Ring_table& t, const Candidates
       const Box& bB = side ? ba : bb;
       for (std::uint32_t v = t.first[A]; v < t.first[A + 1]; ++v) {
         if (!bB.contains(t.pos[v])) continue;
-        for (std::uint32_t w = t.first[B]; w < t.first[B + 1]; ++w) {
-          // Vertex pairs are tested once (side 0); edges from both sides.
-          if (side == 0) {
-            test_vertex(t, v, w, T, out);
-          } else {
-            const std::size_t before = out.size();
-            test_vertex(t, v, w, T, out);
-            // drop the vertex-vertex duplicate found on side 0
-            for (std::size_t i = before; i < out.size(); ++i)
-              if (out[i].vertex_vertex) {
-                out.erase(out.begin() + static_cast<long>(i));
-                break;
-              }
-          }
-        }
+        // Vertex pairs are tested once (side 0); edges from both sides.
+        for (std::uint32_t w = t.first[B]; w < t.first[B + 1]; ++w) test_vertex(t, v, w, T, side == 0, out);
       }
     }
   }
@@ -204,20 +193,13 @@ std::vector<Contact_feature> find_features(const Ring_table& t, const Candidates
     const std::uint32_t w = sp.first;
     const int P = sp.second;
     const double tau = t.tol[P], T = tau * tau;
-    for (std::uint32_t v = t.first[P]; v < t.first[P + 1]; ++v) test_vertex(t, v, w, T, out);
+    for (std::uint32_t v = t.first[P]; v < t.first[P + 1]; ++v) test_vertex(t, v, w, T, true, out);
     // The segment's start vertex against the particle's edges (its end vertex is the
     // next segment's start).
     const Box bp = ring_box(t, P, tau);
     if (!bp.contains(t.pos[w])) continue;
-    for (std::uint32_t e = t.first[P]; e < t.first[P + 1]; ++e) {
-      const std::size_t before = out.size();
-      test_vertex(t, w, e, T, out);
-      for (std::size_t i = before; i < out.size(); ++i)
-        if (out[i].vertex_vertex) {  // already found from the particle's side
-          out.erase(out.begin() + static_cast<long>(i));
-          break;
-        }
-    }
+    // (the vertex pairs were found from the particle's side)
+    for (std::uint32_t e = t.first[P]; e < t.first[P + 1]; ++e) test_vertex(t, w, e, T, false, out);
   }
   std::sort(out.begin(), out.end(), [](const Contact_feature& a, const Contact_feature& b) {
     return std::tie(a.v, a.w, a.vertex_vertex) < std::tie(b.v, b.w, b.vertex_vertex);
