@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "afpack/core/error.h"
+#include "afpack/io/svg_plot.h"
 #include "effects_internal.h"
 
 namespace afpack {
@@ -78,18 +79,7 @@ std::string cell_map_svg(const Mesh& m, const std::vector<double>& value, const 
   if (!(vmax > vmin)) vmax = vmin + 1;
   const double w = hi.x - lo.x, h = hi.y - lo.y, px = 800.0 / std::max(w, h);
   const double W = w * px, H = h * px;
-  // Viridis at 5 stops, linear in between.
-  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-  auto colour = [&](double v) {
-    const double t = std::clamp((v - vmin) / (vmax - vmin), 0.0, 1.0) * 4;
-    const int i = std::min(3, static_cast<int>(t));
-    const double f = t - i;
-    char buf[16];
-    std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(stops[i][0] + f * (stops[i + 1][0] - stops[i][0])),
-                  static_cast<int>(stops[i][1] + f * (stops[i + 1][1] - stops[i][1])),
-                  static_cast<int>(stops[i][2] + f * (stops[i + 1][2] - stops[i][2])));
-    return std::string(buf);
-  };
+  auto colour = [&](double v) { return viridis((v - vmin) / (vmax - vmin)); };
   char buf[256];
   std::snprintf(buf, sizeof buf, "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\">\n", W + 140, H + 60);
   std::string s = buf;

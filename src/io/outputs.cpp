@@ -14,6 +14,7 @@
 
 #include "afpack/core/error.h"
 #include "afpack/core/shape.h"
+#include "afpack/io/svg_plot.h"
 #include "afpack/io/wkt.h"
 
 namespace afpack {
@@ -200,17 +201,7 @@ std::string packing_svg(const Domain& d, const Particle_set& ps, const Packing_s
     for (const Ring& hr : g.holes) ring(hr);
   }
   s += "\"/>\n";
-  // Viridis at 5 stops for sizes and heat maps.
-  auto ramp = [](double t) {
-    static const double st[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
-    t = std::min(1.0, std::max(0.0, t)) * 4;
-    const int i = std::min(3, static_cast<int>(t));
-    const double f = t - i;
-    char c[16];
-    std::snprintf(c, sizeof c, "#%02x%02x%02x", static_cast<int>(st[i][0] + f * (st[i + 1][0] - st[i][0])),
-                  static_cast<int>(st[i][1] + f * (st[i + 1][1] - st[i][1])), static_cast<int>(st[i][2] + f * (st[i + 1][2] - st[i][2])));
-    return std::string(c);
-  };
+  auto ramp = [](double t) { return viridis(t); };  // sizes and heat maps
   if (ps.count() > opt.max_particles) {
     // Too many to draw: a heat map of the solid fraction, particle areas binned by
     // centroid into square cells of at least 4 mean sizes (about 200 cells across).

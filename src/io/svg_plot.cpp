@@ -28,6 +28,17 @@ std::string esc(const std::string& s) {
 Plot::Plot()
     : x_min(std::numeric_limits<double>::quiet_NaN()), x_max(x_min), y_min(x_min), y_max(x_min) {}
 
+std::string viridis(double t) {
+  static const double st[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  t = std::clamp(t, 0.0, 1.0) * 4;
+  const int i = std::min(3, static_cast<int>(t));
+  const double f = t - i;
+  char c[16];
+  std::snprintf(c, sizeof c, "#%02x%02x%02x", static_cast<int>(st[i][0] + f * (st[i + 1][0] - st[i][0])),
+                static_cast<int>(st[i][1] + f * (st[i + 1][1] - st[i][1])), static_cast<int>(st[i][2] + f * (st[i + 1][2] - st[i][2])));
+  return c;
+}
+
 std::vector<double> nice_ticks(double lo, double hi, int target) {
   std::vector<double> t;
   if (!(hi > lo)) return {lo};

@@ -30,6 +30,9 @@ std::string plot_svg(const Plot& p);
 /// "Nice" tick values covering [lo, hi] (about `target` of them): 1, 2, 5 x 10^k steps.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 
+/// Viridis colour (5 stops, linear between) for t in [0, 1], as "#rrggbb".
+std::string viridis(double t);
+
 /// A rose: a polar histogram over [0, 180) degrees, mirrored to [180, 360), `counts`
 /// per equal sector.
 std::string rose_svg(const std::string& title, const std::vector<double>& counts);
