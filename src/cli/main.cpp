@@ -193,13 +193,7 @@ nlohmann::ordered_json mesh_stage(const Medium_request& q, Staged_output& stage,
   const Mesh m = build_mesh(domain, *q.particles, q.mesh);
   report["stages"].push_back({{"name", "mesh"}, {"time_s", m.times.total_s}});
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(mesh_report_json(m, domain));
-  if (q.coordination_out) {
-    q.coordination_out->assign(m.particles, 0);
-    for (const Contact& c : m.contacts) {
-      (*q.coordination_out)[c.i]++;
-      if (c.j >= 0) (*q.coordination_out)[c.j]++;
-    }
-  }
+  if (q.coordination_out) *q.coordination_out = coordination(m);
   if (q.stats) {
     const auto ts = std::chrono::steady_clock::now();
     const Packing_stats ps = packing_stats(domain, *q.particles, m, q.requested, shape, q.gravity, q.sizes);

@@ -7,17 +7,24 @@
 
 namespace afpack {
 
+std::vector<int> coordination(const Mesh& m) {
+  std::vector<int> z(m.particles, 0);
+  for (const Contact& c : m.contacts) {
+    z[c.i] += 1;
+    if (c.j >= 0) z[c.j] += 1;
+  }
+  return z;
+}
+
 std::string mesh_report_json(const Mesh& m, const Domain& domain) {
   using json = nlohmann::ordered_json;
   json r;
   long pp = 0, pb = 0, type[3] = {0, 0, 0};
-  std::vector<int> z(m.particles, 0);
   for (const Contact& c : m.contacts) {
     (c.j < 0 ? pb : pp) += 1;
     type[static_cast<int>(c.type)] += 1;
-    z[c.i] += 1;
-    if (c.j >= 0) z[c.j] += 1;
   }
+  const std::vector<int> z = coordination(m);
   double a_part = 0, a_void = 0, mean_d = 0;
   std::vector<double> va;
   for (std::size_t c = 0; c < m.cells(); ++c) {

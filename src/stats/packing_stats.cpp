@@ -211,12 +211,10 @@ Packing_stats packing_stats(const Domain& d, const Polygon_list& ps, const Mesh&
   }
 
   // Contacts: coordination and the fabric of particle-particle normals.
-  s.coordination.assign(n, 0);
+  s.coordination = coordination(m);
   long nc = 0;
   for (const Contact& c : m.contacts) {
-    s.coordination[c.i]++;
     if (c.j < 0) continue;
-    s.coordination[c.j]++;
     ++nc;
     const double nx = c.normal.x, ny = c.normal.y;
     s.fabric[0][0] += nx * nx, s.fabric[0][1] += nx * ny, s.fabric[1][1] += ny * ny;

@@ -81,6 +81,9 @@ struct Mesh_fields {
 /// valid mesh and cannot be left open either (it touches exactly), naming the pair.
 Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_params& params = {});
 
+/// Contacts per particle, boundary contacts included (the coordination number).
+std::vector<int> coordination(const Mesh& m);
+
 /// Statistics of the mesh as the report's "mesh" object (JSON text).
 std::string mesh_report_json(const Mesh& m, const Domain& domain);
 
