@@ -12,20 +12,6 @@ namespace afpack {
 
 namespace {
 
-// Every undirected edge once: the cells' and the boundary's.
-std::vector<std::pair<std::uint32_t, std::uint32_t>> mesh_edges(const Mesh& m) {
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> e;
-  auto ring = [&](const std::uint32_t* r, std::size_t n) {
-    for (std::size_t i = 0; i < n; ++i) e.push_back({std::min(r[i], r[(i + 1) % n]), std::max(r[i], r[(i + 1) % n])});
-  };
-  for (std::size_t c = 0; c < m.cells(); ++c) ring(m.cell(c), m.cell_size(c));
-  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r)
-    ring(m.boundary_verts.data() + m.boundary_first[r], m.boundary_first[r + 1] - m.boundary_first[r]);
-  std::sort(e.begin(), e.end());
-  e.erase(std::unique(e.begin(), e.end()), e.end());
-  return e;
-}
-
 long count_close_points(const Mesh& m, double d) {
   std::unordered_map<std::int64_t, std::vector<std::uint32_t>> grid;
   auto key = [](std::int64_t x, std::int64_t y) { return x * 73856093 ^ y * 19349663; };

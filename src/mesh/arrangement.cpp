@@ -89,21 +89,7 @@ Arrangement_summary mesh_arrangement(const Mesh& m, bool sweep, std::string* tex
       left.push_back({(static_cast<std::uint64_t>(r[i]) << 32) | r[(i + 1) % n], static_cast<long>(c)});
   }
   std::sort(left.begin(), left.end());
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> und;
-  und.reserve(left.size());
-  for (const auto& e : left) {
-    const std::uint32_t u = static_cast<std::uint32_t>(e.first >> 32), v = static_cast<std::uint32_t>(e.first);
-    und.push_back({std::min(u, v), std::max(u, v)});
-  }
-  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r) {
-    const std::uint32_t b = m.boundary_first[r], n = m.boundary_first[r + 1] - b;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const std::uint32_t u = m.boundary_verts[b + i], v = m.boundary_verts[b + (i + 1) % n];
-      und.push_back({std::min(u, v), std::max(u, v)});
-    }
-  }
-  std::sort(und.begin(), und.end());
-  und.erase(std::unique(und.begin(), und.end()), und.end());
+  const std::vector<std::pair<std::uint32_t, std::uint32_t>> und = mesh_edges(m);
   std::vector<Traits::X_monotone_curve_2> curves;
   curves.reserve(und.size());
   for (const auto& e : und)

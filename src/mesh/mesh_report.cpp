@@ -1,4 +1,4 @@
-// The report's "mesh" object: counts, porosity, void sizes, coordination.
+// Queries on a built mesh (its edges, coordination) and the report's "mesh" object.
 #include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -6,6 +6,20 @@
 #include "afpack/mesh/mesh.h"
 
 namespace afpack {
+
+// Every undirected edge once: the cells' and the boundary's.
+std::vector<std::pair<std::uint32_t, std::uint32_t>> mesh_edges(const Mesh& m) {
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> e;
+  auto ring = [&](const std::uint32_t* r, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) e.push_back({std::min(r[i], r[(i + 1) % n]), std::max(r[i], r[(i + 1) % n])});
+  };
+  for (std::size_t c = 0; c < m.cells(); ++c) ring(m.cell(c), m.cell_size(c));
+  for (std::size_t r = 0; r + 1 < m.boundary_first.size(); ++r)
+    ring(m.boundary_verts.data() + m.boundary_first[r], m.boundary_first[r + 1] - m.boundary_first[r]);
+  std::sort(e.begin(), e.end());
+  e.erase(std::unique(e.begin(), e.end()), e.end());
+  return e;
+}
 
 std::vector<int> coordination(const Mesh& m) {
   std::vector<int> z(m.particles, 0);

@@ -81,6 +81,9 @@ struct Mesh_fields {
 /// valid mesh and cannot be left open either (it touches exactly), naming the pair.
 Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_params& params = {});
 
+/// Every undirected mesh edge once (the cells' and the boundary rings'), sorted (u < v).
+std::vector<std::pair<std::uint32_t, std::uint32_t>> mesh_edges(const Mesh& m);
+
 /// Contacts per particle, boundary contacts included (the coordination number).
 std::vector<int> coordination(const Mesh& m);
 
