@@ -130,9 +130,11 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
   };
   Eigen::VectorXd b = Eigen::VectorXd::Zero(s.unknowns);
   s.grad.resize(nc);
+  std::vector<Vec2> grad_rows(m.cell_verts.size());  // per cell vertex: (Pi*(1, i), Pi*(2, i)) / h
   for (std::size_t c = 0; c < nc; ++c) {
     const Element e = element(m, c);
     const std::size_t n = e.v.size();
+    for (std::size_t i = 0; i < n; ++i) grad_rows[m.cell_first[c] + i] = {e.pis(1, i) / e.h, e.pis(2, i) / e.h};
     Eigen::MatrixXd D(n, 3);
     for (std::size_t i = 0; i < n; ++i) D(i, 0) = 1, D(i, 1) = (e.v[i].x - e.c.x) / e.h, D(i, 2) = (e.v[i].y - e.c.y) / e.h;
     Eigen::Matrix3d Gt = Eigen::Matrix3d::Zero();
@@ -195,12 +197,11 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
   s.residual = bn > 0 ? (A * x - b).norm() / bn : (A * x - b).norm();
   s.u.resize(np);
   for (std::size_t i = 0; i < np; ++i) s.u[i] = dof[i] >= 0 ? x[dof[i]] : p.g[i];
+  // Pi-nabla of grad u per cell from the gradient rows of Pi* kept at assembly.
   for (std::size_t c = 0; c < m.cells(); ++c) {
-    const Element e = element(m, c);
-    Eigen::VectorXd ue(e.v.size());
-    for (std::size_t i = 0; i < e.v.size(); ++i) ue[i] = s.u[m.cell(c)[i]];
-    const Eigen::Vector3d a = e.pis * ue;
-    s.grad[c] = {a[1] / e.h, a[2] / e.h};
+    Vec2 g;
+    for (std::uint32_t i = m.cell_first[c]; i < m.cell_first[c + 1]; ++i) g = g + s.u[m.cell_verts[i]] * grad_rows[i];
+    s.grad[c] = g;
   }
   return s;
 }

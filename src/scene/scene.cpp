@@ -291,7 +291,7 @@ void check_limits(const Scene& sc, bool max_given) {
       throw Input_error(f + ": more than " + std::to_string(max_particle_vertices) + " vertices per particle");
     const Distribution& d = sh.has_size ? sh.size : pp.size;
     smin = std::min(smin, d.min);
-    const double unit_area = sh.random_max > 0 || sh.ref.v.size() < 3 ? 0.05 * 3.14159 : polygon_area(sh.ref.view());
+    const double unit_area = sh.random_max > 0 || sh.ref.v.size() < 3 ? 0.05 * detmath::pi : polygon_area(sh.ref.view());  // random: its 5% floor
     amin = std::min(amin, unit_area * d.min * d.min);
   }
   if (smin < min_size_over_coordinates * cmax)
