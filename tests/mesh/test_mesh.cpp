@@ -202,9 +202,7 @@ std::size_t count_type(const Mesh& m, Contact_type t, bool boundary) {
 // wall contacts (a corner square touches two walls).
 TEST(MeshKnown, SquareLatticeHasNoVoids) {
   const Domain d = box_domain(0, 0, 10, 10);
-  Polygon_list ps;
-  for (int y = 0; y < 10; ++y)
-    for (int x = 0; x < 10; ++x) ps.add(box(x, y, x + 1, y + 1));
+  const Polygon_list ps = square_lattice(10);
   const Mesh m = build_mesh(d, ps);
   check_mesh(m, d, ps, 1e-9, "lattice");
   EXPECT_EQ(m.voids, 0u);

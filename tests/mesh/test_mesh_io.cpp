@@ -149,14 +149,8 @@ TEST_P(MeshIo, ExportsReadBack) {
   {
     const std::string v = mesh_vtu(m);
     auto array = [&](const std::string& name) {
-      const auto a = v.find("Name=\"" + name + "\"");
-      EXPECT_NE(a, std::string::npos) << name;
-      const auto b = v.find('>', a) + 1, e = v.find("</DataArray>", b);
-      std::istringstream is(v.substr(b, e - b));
-      std::vector<double> out;
-      double x;
-      while (is >> x) out.push_back(x);
-      return out;
+      EXPECT_NE(v.find("Name=\"" + name + "\""), std::string::npos) << name;
+      return vtu_array(v, "Name=\"" + name + "\"");
     };
     const auto pb = v.find("NumberOfComponents=\"3\"");
     const auto b = v.find('>', pb) + 1, e = v.find("</DataArray>", b);

@@ -23,9 +23,7 @@ namespace {
 // (vertex-vertex) ones; the fabric is isotropic (the diagonals' off-terms cancel).
 TEST(PackingStats, SquareLatticeCoordinationAndFabric) {
   const Domain d = box_domain(0, 0, 10, 10);
-  Polygon_list ps;
-  for (int y = 0; y < 10; ++y)
-    for (int x = 0; x < 10; ++x) ps.add(box(x, y, x + 1, y + 1));
+  const Polygon_list ps = square_lattice(10);
   const Mesh m = build_mesh(d, ps);
   const Packing_stats s = packing_stats(d, ps, m, nullptr, nullptr, {0, -1});
   std::vector<int> edge(100, 0);
@@ -183,15 +181,7 @@ TEST(PackingStats, ParticlesVtuReadsBack) {
   boost::property_tree::ptree t;
   std::istringstream xs(v);
   ASSERT_NO_THROW(boost::property_tree::read_xml(xs, t));
-  auto array = [&](const std::string& name) {
-    const auto a = v.find(name);
-    const auto b = v.find('>', a) + 1, e = v.find("</DataArray>", b);
-    std::istringstream is(v.substr(b, e - b));
-    std::vector<double> out;
-    double x;
-    while (is >> x) out.push_back(x);
-    return out;
-  };
+  auto array = [&](const std::string& key) { return vtu_array(v, key); };
   const auto pts = array("NumberOfComponents=\"3\""), conn = array("Name=\"connectivity\""), off = array("Name=\"offsets\"");
   const auto coord = array("Name=\"coordination\"");
   ASSERT_EQ(off.size(), ps.count());
