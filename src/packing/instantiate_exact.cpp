@@ -1,6 +1,6 @@
 // The packers instantiated for the 'exact' mode (Exact_kernel).
 #include "afpack/geometry/kernels.h"
-#include "advancing_front_impl.h"
+#include "front/front_impl.h"
 #include "pack_dispatch.h"
 
 namespace afpack::detail {

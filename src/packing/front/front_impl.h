@@ -1,5 +1,6 @@
-// The advancing front, closed form (Xia §3, Alg. 6) and open form (§4, Alg. 7),
-// templated on the kernel. Included only by packing/instantiate_<mode>.cpp.
+// The advancing front, closed form (Xia §3, Alg. 6) and open form (§4, Alg. 7): a
+// strategy over the placement engine (engine/engine_impl.h). Included only by
+// packing/instantiate_<mode>.cpp.
 //
 // Front: cyclic doubly linked lists of nodes; a node is a particle, the interior
 // boundary P0 (a compound of convex pieces) or a boundary segment (a wall). New
@@ -20,35 +21,27 @@
 #include <cmath>
 #include <vector>
 
-#include "afpack/core/detmath.h"
-#include "afpack/core/error.h"
-#include "afpack/core/memory.h"
-#include "afpack/core/tolerances.h"
-#include "afpack/domain/locator.h"
-#include "afpack/domain/partition.h"
-#include "afpack/geometry/contact.h"
-#include "afpack/geometry/gjk.h"
-#include "afpack/geometry/penetration.h"
-#include "afpack/geometry/placement.h"
-#include "afpack/packing/grid.h"
-#include "afpack/packing/packing.h"
+#include "../engine/engine_impl.h"
+#include "../inner_centre.h"
 #include "afpack/stats/empty_disc.h"
-#include "certify.h"
-#include "inner_centre.h"
 
 namespace afpack::detail {
 
 template <class K>
-class Front_packer {
+class Front_packer : Placement_engine<K> {
+  using E = Placement_engine<K>;
+  using E::fast, E::wall_elem, E::wall_of, E::pieces, E::ref, E::instance, E::overlaps_compound_piece,
+      E::near_segments, E::crosses, E::contained, E::line_distance, E::touches_by_construction, E::inner_normal,
+      E::overlapped, E::repair, E::certify, E::accept, E::out_of_time;
+  using E::m_dom, E::m_p, E::m_src, E::m_out, E::m_scratch, E::m_pd, E::m_pe, E::m_tmp, E::m_segs_near, E::m_over,
+      E::m_segs, E::m_seg_pts, E::m_loc, E::m_grid, E::m_dom_mag, E::m_ib_pieces, E::m_ib_ref;
+
  public:
-  Front_packer(const Domain& dom, const Pack_params& p) : m_dom(dom), m_p(p), m_src(p.particles, p.seed) {}
+  Front_packer(const Domain& dom, const Pack_params& p) : E(dom, p) {}
 
   Packing run();
 
  private:
-  using P = typename K::Point_2;
-  static constexpr bool fast = std::is_same<K, CGAL::Simple_cartesian<double>>::value;
-
   struct Node {
     int elem;  // >= 0: particle id; -1: the interior boundary P0; <= -10: wall -10 - s
     int next, prev;
@@ -56,29 +49,7 @@ class Front_packer {
     bool alive = true;       // still on the front
     unsigned version = 0;    // bumped when the segment (this, next) changes (open form heap)
   };
-  static int wall_elem(int s) { return -10 - s; }
-  static int wall_of(int elem) { return elem <= -10 ? -10 - elem : -1; }
   enum class Fit { ok, reject };
-
-  // ---- elements -------------------------------------------------------------------
-  void pieces(int elem, std::vector<Element>& out) const {
-    out.clear();
-    if (elem >= 0) out.push_back(Element::polygon(m_out.particles.poly(elem), m_out.particles.center[elem]));
-    else if (elem <= -10) out.push_back(Element::segment(m_seg_pts[wall_of(elem)].data()));
-    else
-      for (const Ring& r : m_ib_pieces) out.push_back(Element::polygon({r.data(), (int)r.size()}, m_ib_ref));
-  }
-  // Reference point of el for the side rule against `other` (a wall: its point nearest
-  // to other's reference; two walls: the wall's midpoint), as place() defines it.
-  Vec2 ref(int el, int other = -2) const {
-    if (el >= 0) return m_out.particles.center[el];
-    if (el == -1) return m_ib_ref;
-    const auto& w = m_seg_pts[wall_of(el)];
-    if (other == -2 || other <= -10) return 0.5 * (w[0] + w[1]);
-    const Vec2 o = ref(other), t = w[1] - w[0];
-    const double u = std::clamp(dot(o - w[0], t) / norm2(t), 0.0, 1.0);
-    return w[0] + u * t;
-  }
 
   // ---- Alg. 3 over compound elements: best admissible point over piece pairs --------
   bool place_on(int d, int e, const Candidate& cand, Vec2& c) {
@@ -108,44 +79,10 @@ class Front_packer {
     if (!found) ++m_out.stats.no_placement;
     return found;
   }
-  // A point touching one convex piece of P0 may lie inside another piece's locus. An
-  // overlap of rounding depth (the point touches two pieces at their shared vertex or
-  // diagonal, and was rounded to double) is a touch: certification repairs it, as for d
-  // and e.
-  bool overlaps_compound_piece(Vec2 c, const Candidate& cand) {
-    instance(cand, c, m_tmp);
-    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
-    for (const Ring& r : m_ib_pieces) {
-      const Poly_view w{r.data(), (int)r.size()};
-      if (polygon_contact<K>(v, w) == Contact_state::overlap &&
-          (fast || penetration_depth(v, w) >= tol::rounding_depth * cand.radius))
-        return true;
-    }
-    return false;
-  }
-
-  static void instance(const Candidate& cand, Vec2 c, std::vector<Vec2>& v) {
-    v.resize(cand.offsets.size());
-    for (std::size_t i = 0; i < v.size(); ++i) v[i] = c + cand.offsets[i];  // Eq. 13
-  }
-
-  // ---- boundary (front_boundary_impl.h) ------------------------------------------------
-  void near_segments(Vec2 c, double r, std::vector<int>& out);
-  bool crosses(Poly_view v, int s);
-  bool contained(Poly_view v, Vec2 c, double r);
-  double line_distance(Poly_view v, int s) const;                    // Eq. 6-10
+  // ---- the boundary (fit_impl.h) -------------------------------------------------------
   Fit fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound);  // Alg. 4
-  bool touches_by_construction(int s, int d, int e) const;
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted);  // Fig. 10, Eq. 17-18
   bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c);        // Fig. 4B
-
-  // ---- certification (front_certify_impl.h) -------------------------------------------
-  void overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out);
-  Vec2 inner_normal(int s) const;
-  Vec2 away(Vec2 c, int d, int e, int wall) const;
-  bool still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall);
-  bool repair(Candidate& cand, Vec2& c, int d, int e, int wall = -1);
-  bool certify(Candidate& cand, Vec2& c, int d, int e, int wall = -1);
 
   // ---- front --------------------------------------------------------------------------
   int new_node(int elem) {
@@ -176,19 +113,6 @@ class Front_packer {
       m_front_stride *= 2;
     }
   }
-  void accept(const Candidate& cand, Vec2 c, bool fitted) {
-    const int id = static_cast<int>(m_out.particles.count());
-    m_out.particles.add({m_tmp.data(), (int)m_tmp.size()}, c, cand.size, cand.angle_deg, cand.shape, fitted,
-                        cand.radius);
-    m_grid.insert(id, c);
-    m_rmax = std::max(m_rmax, cand.radius);
-    if (m_p.progress) {
-      m_area_placed += polygon_area({m_tmp.data(), (int)m_tmp.size()});
-      if (((id + 1) & 4095) == 0) m_p.progress(id + 1, m_area_placed / m_dom.area());
-    }
-  }
-  double m_area_placed = 0;  // for the progress callback only
-
   // Only walls strictly between front nodes a and b: a bridge may cover walls (the
   // bottom wall at the end of the first layer), never particles still on the front.
   bool only_walls_between(int a, int b) const {
@@ -230,7 +154,7 @@ class Front_packer {
     return true;
   }
 
-  // ---- initial fronts (front_start_impl.h) and the main loop (below) -------------------
+  // ---- initial fronts (start_impl.h) and the main loop (below) -------------------
   bool start_front();
   void start_open_front();
   // Open form: corners that may start a layer are those between two walls facing up or
@@ -260,27 +184,12 @@ class Front_packer {
   /// at least the smallest circumradius); false when there is none.
   bool reseed(Candidate& cand);
 
-  const Domain& m_dom;
-  const Pack_params& m_p;
-  Particle_source m_src;
-  Packing m_out;
-  Placement_scratch<K> m_scratch;
-  std::vector<Element> m_pd, m_pe;
-  std::vector<Vec2> m_tmp;
-  std::vector<int> m_segs_near, m_walls, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
+  std::vector<int> m_walls;
   std::vector<unsigned> m_mark;  // per particle: == m_stamp when in m_over
   unsigned m_stamp = 0;
-  std::vector<Boundary_segment> m_segs;
-  std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
-  std::unique_ptr<Domain_locator> m_loc;  // boundary segments binned, local exact point location
   std::unique_ptr<Clearance_field> m_field;  // completeness pass: clearance over the particles
   std::vector<Room> m_room;                  // room points of the last sweep
   std::size_t m_room_next = 0;               // the next one to try
-  Particle_grid m_grid;
-  double m_rmax = 0;
-  double m_dom_mag = 0;  // largest coordinate magnitude of the domain
-  std::vector<Ring> m_ib_pieces;
-  Vec2 m_ib_ref;
   Vec2 m_c0;          // Eq. 17 centre
   double m_r_eb = 0;  // Eq. 17 inscribed radius about m_c0
   std::vector<Node> m_nodes;
@@ -308,9 +217,8 @@ class Front_packer {
 
 }  // namespace afpack::detail
 
-#include "front_boundary_impl.h"
-#include "front_certify_impl.h"
-#include "front_start_impl.h"
+#include "fit_impl.h"
+#include "start_impl.h"
 
 namespace afpack::detail {
 
@@ -365,34 +273,12 @@ void Front_packer<K>::schedule(int node) {
 template <class K>
 Packing Front_packer<K>::run() {
   const auto t0 = std::chrono::steady_clock::now();
-  Vec2 lo, hi;
-  m_dom.bbox(lo, hi);
-  const double rmax = m_src.max_radius();
-  m_loc = std::make_unique<Domain_locator>(m_dom, 2 * rmax);
-  m_segs = m_loc->segments();
-  for (const auto& b : m_segs) m_seg_pts.push_back({b.a, b.b});
-  m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
-  m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
-  m_out.particles.first.push_back(0);
+  const std::size_t np = this->init_engine();
   m_open = m_p.method == "open";
   m_particle_front = !m_open;
   m_lowest = m_p.open_order == "lowest";
-  {
-    // Reserve for the most particles the domain can hold (smallest size, density 1):
-    // untouched reserved pages cost no memory, and growth would copy everything.
-    double amin = HUGE_VAL;  // smallest particle area: random shapes hold >= 5% of their circle
-    for (const auto& sh : m_p.particles.shapes) {
-      const double smin = sh.has_size ? sh.size.min : m_p.particles.size.min;
-      amin = std::min(amin, (sh.random_min > 0 ? 0.05 * detmath::pi : polygon_area(sh.ref.view())) * smin * smin);
-    }
-    const double most = std::min<double>(static_cast<double>(m_p.max_particles), m_dom.area() / std::max(amin, 1e-300) + 16);
-    const std::size_t np = static_cast<std::size_t>(std::min(most, 2e8));
-    std::size_t nv = 0;
-    for (const auto& sh : m_p.particles.shapes) nv = std::max<std::size_t>(nv, sh.random_min > 0 ? sh.random_max : sh.ref.v.size());
-    m_out.particles.reserve(np, np * nv);
-    m_nodes.reserve(np + 64);
-    advise_huge_pages(m_nodes.data(), m_nodes.capacity() * sizeof(Node));
-  }
+  m_nodes.reserve(np + 64);
+  advise_huge_pages(m_nodes.data(), m_nodes.capacity() * sizeof(Node));
 
   bool started = false;
   if (m_p.max_particles > 0) {
@@ -414,8 +300,7 @@ Packing Front_packer<K>::run() {
     int failures = 0;
     for (; (long)m_out.particles.count() < m_p.max_particles; ++it) {
       if (it > cap) { m_out.stats.iteration_cap = true; break; }
-      if (m_p.time_limit_s > 0 && (it & 255) == 0 &&
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > m_p.time_limit_s) {
+      if ((it & 255) == 0 && out_of_time(t0)) {
         m_out.stats.time_limited = true;
         break;
       }

@@ -1,6 +1,6 @@
 // Certifying a candidate particle: overlapped neighbours (Fig. 13 broad phase, GJK or
 // proven filter + exact SAT), and the deterministic repair of rounding overlaps.
-// Member definitions of Front_packer; included by advancing_front_impl.h.
+// Member definitions of Placement_engine; included by engine_impl.h.
 #pragma once
 
 namespace afpack::detail {
@@ -9,7 +9,7 @@ namespace afpack::detail {
 // GJK in fast mode, proven filter + exact SAT otherwise). d and e are skipped in fast
 // mode: they touch by construction and double GJK cannot tell touch from overlap.
 template <class K>
-void Front_packer<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out) {
+void Placement_engine<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out) {
   out.clear();
   const auto& ps = m_out.particles;
   m_grid.query(c, r + m_rmax, [&](int j) {
@@ -31,15 +31,9 @@ void Front_packer<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e, st
 // into them. Nudge it away from all of them (the sum of the unit directions from their
 // references, a wall's inner normal), 4 ulp * 2^k of the coordinate magnitude, until
 // none overlaps. d or e == -2: no element.
-template <class K>
-Vec2 Front_packer<K>::inner_normal(int s) const {
-  const Vec2 t = m_segs[s].b - m_segs[s].a;
-  return (1.0 / norm(t)) * Vec2{-t.y, t.x};
-}
-
 // Unit direction away from the touched elements (0 if they cancel).
 template <class K>
-Vec2 Front_packer<K>::away(Vec2 c, int d, int e, int wall) const {
+Vec2 Placement_engine<K>::away(Vec2 c, int d, int e, int wall) const {
   Vec2 u = Vec2{0, 0};
   for (int j : m_tiny) {
     const Vec2 w = c - m_out.particles.center[j];
@@ -64,7 +58,7 @@ Vec2 Front_packer<K>::away(Vec2 c, int d, int e, int wall) const {
 // Does the particle at c still overlap what it was placed against (d, e, the wall)
 // or the rounding-size overlaps in m_tiny?
 template <class K>
-bool Front_packer<K>::still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall) {
+bool Placement_engine<K>::still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall) {
   instance(cand, c, m_tmp);
   const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
   if (wall >= 0 && crosses(v, wall)) return true;
@@ -89,7 +83,7 @@ bool Front_packer<K>::still_overlaps(const Candidate& cand, Vec2 c, int d, int e
 // directions cancel, as for a lattice cell closing a hole), shrink it by 4 eps * 2^k
 // instead. Both are far below any tolerance a user sees (< 1e-7 relative).
 template <class K>
-bool Front_packer<K>::repair(Candidate& cand, Vec2& c, int d, int e, int wall) {
+bool Placement_engine<K>::repair(Candidate& cand, Vec2& c, int d, int e, int wall) {
   const Vec2 u = away(c, d, e, wall);
   const double mag = std::max({std::fabs(c.x), std::fabs(c.y), cand.radius});
   if (!(u == Vec2{0, 0}))
@@ -118,7 +112,7 @@ bool Front_packer<K>::repair(Candidate& cand, Vec2& c, int d, int e, int wall) {
 // the exact touching position: it is repaired once by a nudge, then re-certified.
 // Returns false if the particle is outside; m_over lists overlapped particles.
 template <class K>
-bool Front_packer<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wall) {
+bool Placement_engine<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wall) {
   // Fast mode cannot afford exact checks against d and e; it keeps a slop instead, a
   // fixed nudge away from them (Box2D's linear slop in spirit), so rounding rarely
   // leaves a placed particle inside its neighbours.

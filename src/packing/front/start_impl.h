@@ -1,7 +1,7 @@
 // The initial fronts: three touching particles at the inner centre or a seed point
 // (Fig. 7A), the ring around an interior boundary P0 (Fig. 8), and the open form's
 // loop of walls from the outer rings (Alg. 7). Member definitions of Front_packer;
-// included by advancing_front_impl.h.
+// included by front_impl.h.
 #pragma once
 
 namespace afpack::detail {

@@ -1,64 +1,10 @@
-// The advancing front near the domain boundary: containment, distances to the
-// boundary lines (Eq. 6-10), Alg. 4 bisection with the corner re-check (Fig. 10), the
-// inscribed-circle shortcut (Eq. 17-18), and the fall-back placement against a wall
-// (Fig. 4B). Member definitions of Front_packer; included by advancing_front_impl.h.
+// The advancing front near the domain boundary: Alg. 4 bisection with the corner
+// re-check (Fig. 10), the inscribed-circle shortcut (Eq. 17-18), and the fall-back
+// placement against a wall (Fig. 4B). Member definitions of Front_packer; included by
+// front_impl.h.
 #pragma once
 
 namespace afpack::detail {
-
-// Boundary segments whose bbox cells meet the particle's disc, deduplicated.
-template <class K>
-void Front_packer<K>::near_segments(Vec2 c, double r, std::vector<int>& out) {
-  out.clear();
-  m_loc->grid().query(c, r, [&](int s) { out.push_back(s); });
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-}
-
-// Does the particle cross segment s (interiors meet)? Filter first, then exact.
-template <class K>
-bool Front_packer<K>::crosses(Poly_view v, int s) {
-  const Boundary_segment& b = m_segs[s];
-  if (strictly_left_of_line(v, b.a, b.b)) return false;
-  const Vec2 two[2] = {b.a, b.b};
-  if (separated_along(v, Poly_view{two, 2}, b.b - b.a) || separated_along(Poly_view{two, 2}, v, b.b - b.a) ||
-      separated_along(v, Poly_view{two, 2}, b.a - b.b) || separated_along(Poly_view{two, 2}, v, b.a - b.b))
-    return false;
-  if (!fast) ++m_out.stats.exact_handoffs;
-  return polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap;
-}
-
-// The particle lies in the closed domain: no boundary segment crosses its interior and
-// its reference point is inside (then its whole interior is, being connected).
-template <class K>
-bool Front_packer<K>::contained(Poly_view v, Vec2 c, double r) {
-  near_segments(c, r, m_segs_near);
-  // No boundary within the circumscribed disc: the particle touches d (inside), so the
-  // whole disc is inside. (The first particle is checked with domain_side directly.)
-  if (m_segs_near.empty()) return true;
-  for (int s : m_segs_near)
-    if (crosses(v, s)) return false;
-  return m_loc->side(c) > 0;
-}
-
-// Eq. 6 signed distance from the particle to the line of segment s, if the particle is
-// in its active area (Eq. 8-10); +inf otherwise.
-template <class K>
-double Front_packer<K>::line_distance(Poly_view v, int s) const {
-  const Boundary_segment& b = m_segs[s];
-  const Vec2 t = b.b - b.a;
-  const double len = norm(t);
-  const Vec2 n{-t.y / len, t.x / len};  // inner normal: domain on the left
-  double dmin = HUGE_VAL, pmin = HUGE_VAL, pmax = -HUGE_VAL;
-  for (int i = 0; i < v.n; ++i) {
-    dmin = std::min(dmin, dot(v[i] - b.a, n));
-    const double p = dot(v[i] - b.a, t) / len;
-    pmin = std::min(pmin, p);
-    pmax = std::max(pmax, p);
-  }
-  if (pmax < 0 || pmin > len) return HUGE_VAL;
-  return dmin;
-}
 
 // Alg. 4: bisection on the size so that the particle touches d, e and segment s.
 // Returns ok with cand resized and c placed, gap to s in [0, fit_gap * size].
@@ -107,15 +53,6 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
   cand.resize(a);
   c = ca;
   return Fit::ok;
-}
-
-// Walls that are d or e, and P0's ring when P0 is d or e: the particle touches them by
-// construction, so they are neither fitted against nor, up to rounding, a containment
-// failure.
-template <class K>
-bool Front_packer<K>::touches_by_construction(int s, int d, int e) const {
-  if (s == wall_of(d) || s == wall_of(e)) return true;
-  return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
 }
 
 // Boundary treatment of a placed candidate (Alg. 6 step 4b, Fig. 10, Eq. 17-18):

@@ -1,0 +1,79 @@
+// The engine near the domain boundary: segments near a particle, crossing (filter,
+// then the kernel's predicate), containment, the distance to a boundary line in its
+// active area (Xia Eq. 6-10). Member definitions of Placement_engine; included by
+// engine_impl.h.
+#pragma once
+
+namespace afpack::detail {
+
+// Boundary segments whose bbox cells meet the particle's disc, deduplicated.
+template <class K>
+void Placement_engine<K>::near_segments(Vec2 c, double r, std::vector<int>& out) {
+  out.clear();
+  m_loc->grid().query(c, r, [&](int s) { out.push_back(s); });
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+// Does the particle cross segment s (interiors meet)? Filter first, then exact.
+template <class K>
+bool Placement_engine<K>::crosses(Poly_view v, int s) {
+  const Boundary_segment& b = m_segs[s];
+  if (strictly_left_of_line(v, b.a, b.b)) return false;
+  const Vec2 two[2] = {b.a, b.b};
+  if (separated_along(v, Poly_view{two, 2}, b.b - b.a) || separated_along(Poly_view{two, 2}, v, b.b - b.a) ||
+      separated_along(v, Poly_view{two, 2}, b.a - b.b) || separated_along(Poly_view{two, 2}, v, b.a - b.b))
+    return false;
+  if (!fast) ++m_out.stats.exact_handoffs;
+  return polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap;
+}
+
+// The particle lies in the closed domain: no boundary segment crosses its interior and
+// its reference point is inside (then its whole interior is, being connected).
+template <class K>
+bool Placement_engine<K>::contained(Poly_view v, Vec2 c, double r) {
+  near_segments(c, r, m_segs_near);
+  // No boundary within the circumscribed disc: the particle touches d (inside), so the
+  // whole disc is inside. (The first particle is checked with domain_side directly.)
+  if (m_segs_near.empty()) return true;
+  for (int s : m_segs_near)
+    if (crosses(v, s)) return false;
+  return m_loc->side(c) > 0;
+}
+
+// Eq. 6 signed distance from the particle to the line of segment s, if the particle is
+// in its active area (Eq. 8-10); +inf otherwise.
+template <class K>
+double Placement_engine<K>::line_distance(Poly_view v, int s) const {
+  const Boundary_segment& b = m_segs[s];
+  const Vec2 t = b.b - b.a;
+  const double len = norm(t);
+  const Vec2 n{-t.y / len, t.x / len};  // inner normal: domain on the left
+  double dmin = HUGE_VAL, pmin = HUGE_VAL, pmax = -HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) {
+    dmin = std::min(dmin, dot(v[i] - b.a, n));
+    const double p = dot(v[i] - b.a, t) / len;
+    pmin = std::min(pmin, p);
+    pmax = std::max(pmax, p);
+  }
+  if (pmax < 0 || pmin > len) return HUGE_VAL;
+  return dmin;
+}
+
+// Walls that are d or e, and P0's ring when P0 is d or e: the particle touches them by
+// construction, so they are neither fitted against nor, up to rounding, a containment
+// failure.
+template <class K>
+bool Placement_engine<K>::touches_by_construction(int s, int d, int e) const {
+  if (s == wall_of(d) || s == wall_of(e)) return true;
+  return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
+}
+
+// Unit inner normal of segment s (the domain is on its left).
+template <class K>
+Vec2 Placement_engine<K>::inner_normal(int s) const {
+  const Vec2 t = m_segs[s].b - m_segs[s].a;
+  return (1.0 / norm(t)) * Vec2{-t.y, t.x};
+}
+
+}  // namespace afpack::detail

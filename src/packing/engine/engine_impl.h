@@ -1,0 +1,164 @@
+// The placement engine every packing strategy shares, templated on the kernel: the
+// elements a particle is placed against (particles, boundary segments, the interior
+// boundary P0), the particle grid and the domain locator, containment and overlap
+// checks, and certification with the rounding repair. The strategies (the advancing
+// front, closed and open; the gravity and density heuristics) differ only in which
+// placement they try next. Included only by packing/instantiate_<mode>.cpp.
+#pragma once
+#include <algorithm>
+#include <array>
+#include <cfloat>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "afpack/core/detmath.h"
+#include "afpack/core/error.h"
+#include "afpack/core/memory.h"
+#include "afpack/core/tolerances.h"
+#include "afpack/domain/locator.h"
+#include "afpack/domain/partition.h"
+#include "afpack/geometry/contact.h"
+#include "afpack/geometry/gjk.h"
+#include "afpack/geometry/penetration.h"
+#include "afpack/geometry/placement.h"
+#include "afpack/packing/grid.h"
+#include "afpack/packing/packing.h"
+#include "filters.h"
+
+namespace afpack::detail {
+
+template <class K>
+class Placement_engine {
+ protected:
+  using P = typename K::Point_2;
+  static constexpr bool fast = std::is_same<K, CGAL::Simple_cartesian<double>>::value;
+
+  Placement_engine(const Domain& dom, const Pack_params& p) : m_dom(dom), m_p(p), m_src(p.particles, p.seed) {}
+
+  /// Sets up the locator, the boundary segments and the particle grid, and reserves
+  /// room for the most particles the domain can hold; returns that count.
+  std::size_t init_engine();
+
+  // ---- elements: >= 0 a particle id; -1 the interior boundary P0; <= -10 wall -10 - s
+  static int wall_elem(int s) { return -10 - s; }
+  static int wall_of(int elem) { return elem <= -10 ? -10 - elem : -1; }
+  void pieces(int elem, std::vector<Element>& out) const {
+    out.clear();
+    if (elem >= 0) out.push_back(Element::polygon(m_out.particles.poly(elem), m_out.particles.center[elem]));
+    else if (elem <= -10) out.push_back(Element::segment(m_seg_pts[wall_of(elem)].data()));
+    else
+      for (const Ring& r : m_ib_pieces) out.push_back(Element::polygon({r.data(), (int)r.size()}, m_ib_ref));
+  }
+  // Reference point of el for the side rule against `other` (a wall: its point nearest
+  // to other's reference; two walls: the wall's midpoint), as place() defines it.
+  Vec2 ref(int el, int other = -2) const {
+    if (el >= 0) return m_out.particles.center[el];
+    if (el == -1) return m_ib_ref;
+    const auto& w = m_seg_pts[wall_of(el)];
+    if (other == -2 || other <= -10) return 0.5 * (w[0] + w[1]);
+    const Vec2 o = ref(other), t = w[1] - w[0];
+    const double u = std::clamp(dot(o - w[0], t) / norm2(t), 0.0, 1.0);
+    return w[0] + u * t;
+  }
+  static void instance(const Candidate& cand, Vec2 c, std::vector<Vec2>& v) {
+    v.resize(cand.offsets.size());
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = c + cand.offsets[i];  // Eq. 13
+  }
+  // A point touching one convex piece of P0 may lie inside another piece's locus. An
+  // overlap of rounding depth (the point touches two pieces at their shared vertex or
+  // diagonal, and was rounded to double) is a touch: certification repairs it.
+  bool overlaps_compound_piece(Vec2 c, const Candidate& cand) {
+    instance(cand, c, m_tmp);
+    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    for (const Ring& r : m_ib_pieces) {
+      const Poly_view w{r.data(), (int)r.size()};
+      if (polygon_contact<K>(v, w) == Contact_state::overlap &&
+          (fast || penetration_depth(v, w) >= tol::rounding_depth * cand.radius))
+        return true;
+    }
+    return false;
+  }
+
+  // ---- the boundary (boundary_impl.h) -------------------------------------------------
+  void near_segments(Vec2 c, double r, std::vector<int>& out);
+  bool crosses(Poly_view v, int s);
+  bool contained(Poly_view v, Vec2 c, double r);
+  double line_distance(Poly_view v, int s) const;  // Eq. 6-10
+  bool touches_by_construction(int s, int d, int e) const;
+  Vec2 inner_normal(int s) const;
+
+  // ---- certification (certify_impl.h) -------------------------------------------------
+  void overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out);
+  Vec2 away(Vec2 c, int d, int e, int wall) const;
+  bool still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall);
+  bool repair(Candidate& cand, Vec2& c, int d, int e, int wall = -1);
+  bool certify(Candidate& cand, Vec2& c, int d, int e, int wall = -1);
+
+  /// Adds the particle cand at c (its vertices in m_tmp) to the packing and the grid.
+  void accept(const Candidate& cand, Vec2 c, bool fitted) {
+    const int id = static_cast<int>(m_out.particles.count());
+    m_out.particles.add({m_tmp.data(), (int)m_tmp.size()}, c, cand.size, cand.angle_deg, cand.shape, fitted,
+                        cand.radius);
+    m_grid.insert(id, c);
+    m_rmax = std::max(m_rmax, cand.radius);
+    if (m_p.progress) {
+      m_area_placed += polygon_area({m_tmp.data(), (int)m_tmp.size()});
+      if (((id + 1) & 4095) == 0) m_p.progress(id + 1, m_area_placed / m_dom.area());
+    }
+  }
+  bool out_of_time(std::chrono::steady_clock::time_point t0) const {
+    return m_p.time_limit_s > 0 &&
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() > m_p.time_limit_s;
+  }
+
+  const Domain& m_dom;
+  const Pack_params& m_p;
+  Particle_source m_src;
+  Packing m_out;
+  Placement_scratch<K> m_scratch;
+  std::vector<Element> m_pd, m_pe;
+  std::vector<Vec2> m_tmp;
+  std::vector<int> m_segs_near, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
+  std::vector<Boundary_segment> m_segs;
+  std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
+  std::unique_ptr<Domain_locator> m_loc;  // boundary segments binned, local exact point location
+  Particle_grid m_grid;
+  double m_rmax = 0;
+  double m_dom_mag = 0;  // largest coordinate magnitude of the domain
+  std::vector<Ring> m_ib_pieces;  // P0's convex pieces (closed form, conforming start)
+  Vec2 m_ib_ref;
+  double m_area_placed = 0;  // for the progress callback only
+};
+
+template <class K>
+std::size_t Placement_engine<K>::init_engine() {
+  Vec2 lo, hi;
+  m_dom.bbox(lo, hi);
+  const double rmax = m_src.max_radius();
+  m_loc = std::make_unique<Domain_locator>(m_dom, 2 * rmax);
+  m_segs = m_loc->segments();
+  for (const auto& b : m_segs) m_seg_pts.push_back({b.a, b.b});
+  m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
+  m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
+  m_out.particles.first.push_back(0);
+  // Reserve for the most particles the domain can hold (smallest size, density 1):
+  // untouched reserved pages cost no memory, and growth would copy everything.
+  double amin = HUGE_VAL;  // smallest particle area: random shapes hold >= 5% of their circle
+  for (const auto& sh : m_p.particles.shapes) {
+    const double smin = sh.has_size ? sh.size.min : m_p.particles.size.min;
+    amin = std::min(amin, (sh.random_min > 0 ? 0.05 * detmath::pi : polygon_area(sh.ref.view())) * smin * smin);
+  }
+  const double most = std::min<double>(static_cast<double>(m_p.max_particles), m_dom.area() / std::max(amin, 1e-300) + 16);
+  const std::size_t np = static_cast<std::size_t>(std::min(most, 2e8));
+  std::size_t nv = 0;
+  for (const auto& sh : m_p.particles.shapes) nv = std::max<std::size_t>(nv, sh.random_min > 0 ? sh.random_max : sh.ref.v.size());
+  m_out.particles.reserve(np, np * nv);
+  return np;
+}
+
+}  // namespace afpack::detail
+
+#include "boundary_impl.h"
+#include "certify_impl.h"
