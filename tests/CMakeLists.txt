@@ -1,5 +1,5 @@
-# Exact oracles and pair generators shared with tools/ (CGAL-heavy: compiled once).
-add_library(afpack_testlib STATIC support/gjk_oracle.cpp)
+# Exact oracles (GJK pairs, the gravity heuristic) shared with tools/ (CGAL-heavy: compiled once).
+add_library(afpack_testlib STATIC support/gjk_oracle.cpp support/gravity_oracle.cpp)
 target_include_directories(afpack_testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(afpack_testlib PUBLIC afpack_core)
 target_compile_options(afpack_testlib PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
@@ -21,6 +21,7 @@ afpack_test(test_packing packing/test_verify.cpp packing/test_closed_form.cpp)
 afpack_test(test_hard_cases packing/test_hard_cases.cpp)
 afpack_test(test_open_form packing/test_open_form.cpp)
 afpack_test(test_completeness packing/test_completeness.cpp)
+afpack_test(test_gravity packing/test_gravity.cpp)
 add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:afpack> ${PROJECT_SOURCE_DIR}/data)
 afpack_test(test_mesh mesh/test_mesh.cpp)
 afpack_test(test_mesh_io mesh/test_mesh_io.cpp)

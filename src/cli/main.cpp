@@ -36,7 +36,7 @@ const char* usage =
     "\n"
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
-    "              [--method open|closed] [--time-limit S] [--json] [--quiet]\n"
+    "              [--method open|closed|gravity] [--time-limit S] [--json] [--quiet]\n"
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
     "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
     "      atomically; prints a summary (--json: the full report); on a terminal a progress line on\n"
@@ -327,7 +327,10 @@ int cmd_pack(int argc, char** argv) {
   if (const auto* k = a.get("--kernel")) sc.params.kernel = sc.mesh.kernel = parse_kernel_mode(*k, "--kernel");
   if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
   if (const auto* m = a.get("--method")) {
-    if (*m != "open" && *m != "closed") throw Input_error("--method: must be open or closed");
+    if (*m != "open" && *m != "closed" && *m != "gravity")
+      throw Input_error("--method: must be open, closed or gravity");
+    if (*m != "gravity" && !sc.params.layers.empty())
+      throw Input_error("--method: " + *m + ": the scene has layers, which only the gravity heuristic packs");
     sc.params.method = *m;
   }
 
@@ -401,6 +404,23 @@ int cmd_pack(int argc, char** argv) {
                 {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap},
                 {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
                 {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s}};
+  if (sc.params.method == "gravity") {
+    // Torres's efficiency: packed area over the container's (the domain's, or below the
+    // last layer's top).
+    double container = sc.domain.area();
+    if (!sc.params.layers.empty()) {
+      double h0 = HUGE_VAL, top = 0;
+      for (const auto& b : sc.domain.segments()) h0 = std::min({h0, -dot(b.a, sc.params.gravity), -dot(b.b, sc.params.gravity)});
+      for (const auto& L : sc.params.layers) top += L.height;
+      container = band_area(sc.domain, sc.params.gravity, h0, h0 + top);
+    }
+    r["heuristic"] = {{"list_polygons", st.list_polygons}, {"placed", pk.particles.count()},
+                      {"discarded", st.discarded}, {"efficiency", parea / container},
+                      {"container_area", container}, {"candidates_validated", st.attempts},
+                      {"sources_visited", st.sources_visited}, {"pairs_evaluated", st.pairs_evaluated},
+                      {"sources_retired", st.deactivated},
+                      {"room_tests", st.room_sweeps}};
+  }
   r["largest_empty_disc"] = nlohmann::ordered_json::parse(vr.led_json());
   // Room left: an empty disc at least the smallest circumradius (a particle of the
   // smallest size fits there in any orientation), to find_room's resolution.

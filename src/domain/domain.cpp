@@ -197,4 +197,30 @@ int domain_side(const Domain& d, Vec2 p) {
   return -1;
 }
 
+double band_area(const Domain& d, Vec2 g, double lo, double hi) {
+  // Keep the part of ring r where s * (h(p) - level) >= 0.
+  auto clip = [&](const Ring& r, double level, double s) {
+    Ring out;
+    const std::size_t n = r.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = r[i], b = r[(i + 1) % n];
+      const double fa = s * (-dot(a, g) - level), fb = s * (-dot(b, g) - level);
+      if (fa >= 0) out.push_back(a);
+      if ((fa >= 0) != (fb >= 0)) out.push_back(a + (fa / (fa - fb)) * (b - a));
+    }
+    return out;
+  };
+  auto ring_area = [](const Ring& r) {
+    double a = 0;
+    for (std::size_t i = 1; i + 1 < r.size(); ++i) a += cross(r[i] - r[0], r[i + 1] - r[0]);
+    return 0.5 * a;
+  };
+  double a = 0;
+  for (const Region& rg : d.regions) {
+    a += ring_area(clip(clip(rg.outer, lo, 1), hi, -1));
+    for (const Ring& h : rg.holes) a += ring_area(clip(clip(h, lo, 1), hi, -1));
+  }
+  return a;
+}
+
 }  // namespace afpack

@@ -196,6 +196,12 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
 }
 
 template <class K>
+void locus_intersections(const std::vector<typename K::Point_2>& l1, const std::vector<typename K::Point_2>& l2,
+                         std::vector<typename K::Point_2>& out) {
+  detail::boundary_intersections<K>(l1, l2, out);
+}
+
+template <class K>
 std::optional<typename K::Point_2> place_along_ray(const Element& d, Poly_view shape, Vec2 origin, Vec2 dir,
                                                    Placement_scratch<K>& scratch) {
   using P = typename K::Point_2;

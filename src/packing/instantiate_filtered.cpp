@@ -1,8 +1,12 @@
 // The packers instantiated for the 'filtered' mode (Filtered_kernel).
 #include "afpack/geometry/kernels.h"
 #include "front/front_impl.h"
+#include "heuristic/heuristic_impl.h"
 #include "pack_dispatch.h"
 
 namespace afpack::detail {
-Packing pack_filtered(const Domain& d, const Pack_params& p) { return Front_packer<Filtered_kernel>(d, p).run(); }
+Packing pack_filtered(const Domain& d, const Pack_params& p) {
+  if (p.method == "gravity") return Heuristic_packer<Filtered_kernel>(d, p).run();
+  return Front_packer<Filtered_kernel>(d, p).run();
+}
 }  // namespace afpack::detail

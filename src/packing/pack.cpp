@@ -4,7 +4,8 @@
 namespace afpack {
 
 Packing pack(const Domain& d, const Pack_params& p) {
-  if (p.method != "closed" && p.method != "open") throw Input_error("method: must be 'closed' or 'open'");
+  if (p.method != "closed" && p.method != "open" && p.method != "gravity")
+    throw Input_error("method: must be 'closed', 'open' or 'gravity'");
   switch (p.kernel) {
     case Kernel_mode::fast: return detail::pack_fast(d, p);
     case Kernel_mode::filtered: return detail::pack_filtered(d, p);

@@ -332,7 +332,8 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   Scene sc;
   sc.path = source;
   Obj o(j, "", source, {"domain", "holes", "particles", "method", "kernel", "seed", "max_particles", "initial_front", "boundary",
-                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh", "effects", "packing_svg"});
+                             "gravity", "lifting_fix", "open_order", "note", "outputs", "mesh", "effects", "packing_svg",
+                             "layers", "confine", "list_area"});
   // Holes beside a primitive domain: WKT rings or primitives.
   sc.domain = [&] {
     const json& dj = o.raw("domain");
@@ -362,18 +363,48 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   }();
 
   Pack_params& p = sc.params;
-  {
-    Obj po = o.sub("particles", {"shapes", "size", "rotation"});
+  // The particles of one list: "particles", or a layer (which adds its "height").
+  auto parse_particles = [&](const Obj& po, const std::string& path) {
+    Particle_params pp;
     const json& shapes = po.raw("shapes");
     if (!shapes.is_array() || shapes.empty()) po.fail("shapes must be a non-empty list");
     for (std::size_t i = 0; i < shapes.size(); ++i)
-      p.particles.shapes.push_back(parse_shape(shapes[i], "particles.shapes[" + std::to_string(i) + "]", source));
-    p.particles.size = parse_distribution(po, "size", false);
-    p.particles.rotation = po.has("rotation") ? parse_distribution(po, "rotation", true) : Distribution::uniform(0, 360);
-  }
+      pp.shapes.push_back(parse_shape(shapes[i], path + ".shapes[" + std::to_string(i) + "]", source));
+    pp.size = parse_distribution(po, "size", false);
+    pp.rotation = po.has("rotation") ? parse_distribution(po, "rotation", true) : Distribution::uniform(0, 360);
+    return pp;
+  };
   p.method = o.str("method", "closed");
-  if (p.method != "closed" && p.method != "open")
-    throw Input_error(source + ": method: must be \"closed\" or \"open\"");
+  if (p.method != "closed" && p.method != "open" && p.method != "gravity")
+    throw Input_error(source + ": method: must be \"closed\", \"open\" or \"gravity\"");
+  const bool heuristic = p.method == "gravity";
+  if (o.has("layers")) {
+    if (!heuristic) throw Input_error(source + ": layers: only with method \"gravity\"");
+    if (o.has("particles")) throw Input_error(source + ": particles: not with layers (each layer has its own shapes and size)");
+    const json& ls = o.raw("layers");
+    if (!ls.is_array() || ls.empty()) o.fail("layers must be a non-empty list");
+    for (std::size_t k = 0; k < ls.size(); ++k) {
+      const std::string path = "layers[" + std::to_string(k) + "]";
+      Obj lo(ls[k], path, source, {"shapes", "size", "rotation", "height"});
+      Layer_params L;
+      L.particles = parse_particles(lo, path);
+      L.height = lo.positive("height");
+      L.shape_offset = static_cast<int>(p.particles.shapes.size());
+      // All layers' shapes, each with its layer's size, name the particles' shapes.
+      for (Shape_spec sh : L.particles.shapes) {
+        if (!sh.has_size) sh.size = L.particles.size, sh.has_size = true;
+        p.particles.shapes.push_back(sh);
+      }
+      if (k == 0) p.particles.size = L.particles.size, p.particles.rotation = L.particles.rotation;
+      p.layers.push_back(std::move(L));
+    }
+  } else {
+    p.particles = parse_particles(o.sub("particles", {"shapes", "size", "rotation"}), "particles");
+  }
+  if (o.has("confine") && p.layers.empty()) throw Input_error(source + ": confine: only with layers");
+  p.confine = o.boolean("confine", false);
+  if (o.has("list_area") && !heuristic) throw Input_error(source + ": list_area: only with method \"gravity\"");
+  p.list_area = o.positive("list_area", 0);
   p.kernel = parse_kernel_mode(o.str("kernel", "filtered"), source + ": kernel");
   p.seed = static_cast<std::uint64_t>(o.integer("seed", 0, 9007199254740991L, 1));
   p.max_particles = o.integer("max_particles", 1, 100000000L, 1000000);

@@ -288,6 +288,45 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
   return r;
 }
 
+double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
+                   long* evaluations) {
+  const double spread = std::fabs(down.x) + std::fabs(down.y);
+  auto low = [&](const Cell& c) { return -dot(c.c, down) - c.half * spread; };
+  auto later = [&](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
+    const double la = low(a), lb = low(b);
+    if (la != lb) return la > lb;
+    return a.c.x != b.c.x ? a.c.x > b.c.x : a.c.y > b.c.y;
+  };
+  std::priority_queue<Cell, std::vector<Cell>, decltype(later)> q(later);
+  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
+  double g;
+  int j = -1;
+  const Vec2 c = 0.5 * (lo + hi);
+  const double ub = f.cell_bound(c, half, -HUGE_VAL, g, j);
+  q.push({c, half, g, ub, j});
+  long evals = 1;
+  double result = HUGE_VAL;
+  while (!q.empty()) {
+    const Cell cell = q.top();
+    q.pop();
+    if (cell.upper() < threshold) continue;
+    if (cell.half <= resolution) {
+      result = low(cell);
+      break;
+    }
+    const double h = 0.5 * cell.half;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 p{cell.c.x + (k & 1 ? h : -h), cell.c.y + (k & 2 ? h : -h)};
+      int jj = cell.j;
+      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj);
+      q.push({p, h, g, b, jj});
+      ++evals;
+    }
+  }
+  if (evaluations) *evaluations += evals;
+  return result;
+}
+
 std::vector<Room> find_room(const Clearance_field& f, double threshold, long* evaluations,
                             const std::vector<Room>* restart) {
   const double resolution = room_resolution * threshold;

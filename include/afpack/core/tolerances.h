@@ -53,4 +53,8 @@ constexpr double placement_tie = 1e-9;
 /// size (reports and the Alg. 4 flag; fits themselves stop at fit_gap).
 constexpr double touch_report = 1e-9;
 
+/// Gravity heuristic: the resolution of a source's room floor (lowest_room), relative to
+/// the smallest inradius to come. Coarser is cheaper and only lowers the bound.
+constexpr double room_floor_resolution = 0.02;
+
 }  // namespace afpack::tol

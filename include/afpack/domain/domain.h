@@ -41,4 +41,9 @@ struct Domain {
 /// Returns +1 strictly inside, 0 on the boundary, -1 outside.
 int domain_side(const Domain& d, Vec2 p);
 
+/// The area of the domain between heights lo and hi along -gravity (the band of a
+/// layer): each ring clipped by the two half-planes (Sutherland-Hodgman; a convex clip
+/// region gives the exact signed area of ring and band), holes subtracting.
+double band_area(const Domain& d, Vec2 gravity, double lo, double hi);
+
 }  // namespace afpack

@@ -46,6 +46,14 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
                                          Placement_scratch<K>& scratch,
                                          const std::function<bool(Vec2)>& admit = {});
 
+/// Every point where the particle touches two elements whose loci (minkowski_locus of
+/// each element with the particle's offsets) are l1 and l2: the points of the loci
+/// boundaries' intersection, a shared collinear piece contributing its end points. No
+/// side rule (Torres's candidates: any touching position, validated afterwards).
+template <class K>
+void locus_intersections(const std::vector<typename K::Point_2>& l1, const std::vector<typename K::Point_2>& l2,
+                         std::vector<typename K::Point_2>& out);
+
 /// The point c on the segment origin -> origin + dir farthest along it such that the
 /// particle at c touches d (the first-front construction of Fig. 7A: P2 beside P1).
 template <class K>

@@ -12,10 +12,18 @@
 
 namespace afpack {
 
+/// One layer of a multi-layer heuristic packing (Torres §4.3).
+struct Layer_params {
+  Particle_params particles;
+  double height = 0;    ///< the container's top rises by this before the layer
+  int shape_offset = 0; ///< index of its first shape in Pack_params::particles.shapes
+};
+
 struct Pack_params {
   Particle_params particles;
   Kernel_mode kernel = Kernel_mode::filtered;
-  std::string method = "closed";  ///< "closed" (Alg. 6) or "open" (Alg. 7)
+  /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" heuristic.
+  std::string method = "closed";
   std::uint64_t seed = 1;
   long max_particles = 1000000;
   /// Initial front (Xia §3.2): "auto" = conform to hole `ib_hole` if the domain has
@@ -40,6 +48,12 @@ struct Pack_params {
   /// then along the front, layer after layer) or "lowest" (always the lowest front
   /// segment along gravity next; suits curved and non-convex domains).
   std::string open_order = "layers";
+  /// Heuristics: the layers, in order (empty: one list of `particles` over the domain);
+  /// confine keeps each layer in its band.
+  std::vector<Layer_params> layers;
+  bool confine = false;
+  /// Heuristics: the list's total polygon area (0: the domain's area, as in Torres).
+  double list_area = 0;
   /// Called every 4096 placements with the particles placed and the area fraction they
   /// cover (the CLI's progress bar); never changes the packing.
   std::function<void(long placed, double area_fraction)> progress;
@@ -67,7 +81,7 @@ struct Particle_set {
 };
 
 struct Pack_stats {
-  long attempts = 0;            ///< placements tried (Alg. 3 calls on front segments)
+  long attempts = 0;            ///< placements tried (front: Alg. 3 calls; heuristics: candidates validated)
   long no_placement = 0;        ///< loci did not meet on the admissible side
   long boundary_fits = 0;       ///< Alg. 4 runs
   long boundary_rejects = 0;    ///< rejected near the boundary (even lambda_l overlaps)
@@ -79,11 +93,16 @@ struct Pack_stats {
   long resampled = 0;           ///< candidates dropped after failing on 8 segments in a row
   bool iteration_cap = false;   ///< safety cap hit (should never happen)
   long reseeds = 0;             ///< completeness pass: new fronts started where room was left
-  long room_sweeps = 0;         ///< completeness pass: searches for room
+  long room_sweeps = 0;         ///< completeness pass (heuristics: deactivation tests): searches for room
   long room_evaluations = 0;    ///< clearance evaluations of those searches
   double room_time_s = 0;       ///< time in those searches (part of time_s)
   bool room_left = false;       ///< the pass gave up with room left (should never happen)
   bool time_limited = false;    ///< stopped by Pack_params::time_limit_s
+  long list_polygons = 0;       ///< heuristics: polygons in the list(s)
+  long discarded = 0;           ///< heuristics: polygons with no valid candidate
+  long pairs_evaluated = 0;     ///< heuristics: source pairs whose loci were intersected
+  long deactivated = 0;         ///< heuristics: sources retired (no room near them)
+  long sources_visited = 0;     ///< heuristics: sources whose pairs were evaluated
   double time_s = 0;
 };
 

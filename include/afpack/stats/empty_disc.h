@@ -96,4 +96,13 @@ constexpr double room_resolution = 1e-4;
 std::vector<Room> find_room(const Clearance_field& g, double threshold, long* evaluations = nullptr,
                             const std::vector<Room>* restart = nullptr);
 
+/// A lower bound of the height -dot(p, down) over the points p of the square around the
+/// box [lo, hi] whose clearance is >= threshold; +inf if there is none. Best-first over
+/// square cells by their lowest corner: cells whose bound of g is below the threshold
+/// are pruned (sound), and the first cell left with half side <= resolution gives the
+/// bound (its lowest corner). g only falls as particles are added, so the bound only
+/// rises: a stale one stays a lower bound.
+double lowest_room(const Clearance_field& g, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
+                   long* evaluations = nullptr);
+
 }  // namespace afpack

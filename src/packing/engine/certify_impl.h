@@ -27,6 +27,21 @@ void Placement_engine<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e
   });
 }
 
+template <class K>
+bool Placement_engine<K>::blocked(Poly_view v, Vec2 c, double r, int d, int e) {
+  const auto& ps = m_out.particles;
+  bool hit = false;
+  m_grid.query(c, r + m_rmax, [&](int j) {
+    if (hit || j == d || j == e) return;
+    const double rr = (r + ps.radius[j]) * (1 + tol::broad_margin);
+    if (norm2(ps.center[j] - c) > rr * rr) return;
+    const Poly_view w = ps.poly(j);
+    if (separated_along(v, w, ps.center[j] - c) || separated_along(w, v, c - ps.center[j])) return;
+    hit = penetration_depth(v, w) >= tol::rounding_depth * r;
+  });
+  return hit;
+}
+
 // Rounding may push a particle placed exactly against d and e (and a wall) a few ulps
 // into them. Nudge it away from all of them (the sum of the unit directions from their
 // references, a wall's inner normal), 4 ulp * 2^k of the coordinate magnitude, until
@@ -35,6 +50,7 @@ void Placement_engine<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e
 template <class K>
 Vec2 Placement_engine<K>::away(Vec2 c, int d, int e, int wall) const {
   Vec2 u = Vec2{0, 0};
+  for (int s : m_tiny_walls) u = u + inner_normal(s);
   for (int j : m_tiny) {
     const Vec2 w = c - m_out.particles.center[j];
     const double l = norm(w);
@@ -76,6 +92,8 @@ bool Placement_engine<K>::still_overlaps(const Candidate& cand, Vec2 c, int d, i
   }
   for (int j : m_tiny)
     if (polygon_contact<K>(v, m_out.particles.poly(j)) == Contact_state::overlap) return true;
+  for (int s : m_tiny_walls)
+    if (crosses(v, s)) return true;
   return false;
 }
 
@@ -127,9 +145,18 @@ bool Placement_engine<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wa
     const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
     bool outside = false, rounding = false;
     near_segments(c, cand.radius, m_segs_near);
+    m_tiny_walls.clear();
     for (int s : m_segs_near)
       if (crosses(v, s)) {
-        (touches_by_construction(s, d, e) || s == wall ? rounding : outside) = true;
+        if (touches_by_construction(s, d, e) || s == wall) rounding = true;
+        else if (!fast && m_repair_wall_rounding &&
+                 penetration_depth(v, Poly_view{m_seg_pts[s].data(), 2}) < tol::rounding_depth * cand.radius) {
+          // Crossed by a rounding of the touching position only (the particle touches the
+          // common vertex of two walls, one of them d or e): repaired like a particle's.
+          m_tiny_walls.push_back(s);
+          rounding = true;
+        } else
+          outside = true;
       }
     if (!m_segs_near.empty() && m_loc->side(c) <= 0) outside = true;
     if (outside) return false;

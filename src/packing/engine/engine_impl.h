@@ -95,6 +95,10 @@ class Placement_engine {
   bool still_overlaps(const Candidate& cand, Vec2 c, int d, int e, int wall);
   bool repair(Candidate& cand, Vec2& c, int d, int e, int wall = -1);
   bool certify(Candidate& cand, Vec2& c, int d, int e, int wall = -1);
+  /// A particle other than d and e overlaps the candidate deeper than any rounding
+  /// (penetration >= tol::rounding_depth * r): certify() would find it blocked. Stops at
+  /// the first; a cheap pre-check for strategies that try many candidates.
+  bool blocked(Poly_view v, Vec2 c, double r, int d, int e);
 
   /// Adds the particle cand at c (its vertices in m_tmp) to the packing and the grid.
   void accept(const Candidate& cand, Vec2 c, bool fitted) {
@@ -121,6 +125,12 @@ class Placement_engine {
   std::vector<Element> m_pd, m_pe;
   std::vector<Vec2> m_tmp;
   std::vector<int> m_segs_near, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
+  std::vector<int> m_tiny_walls;  // walls crossed by rounding only, to repair
+  // Repair rounding crossings of walls other than d and e (a touch at two walls' common
+  // vertex). The heuristics need it: their exact oracle finds such positions valid. The
+  // fronts keep their outputs: on the 10 paper and hard scenes it changes, it is
+  // neutral (summed density 7.471 without, 7.460 with).
+  bool m_repair_wall_rounding = false;
   std::vector<Boundary_segment> m_segs;
   std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
   std::unique_ptr<Domain_locator> m_loc;  // boundary segments binned, local exact point location

@@ -1,0 +1,445 @@
+// Torres et al.'s heuristics (seed 001, §4): each polygon of a list, in list order and
+// translated only, goes to the best valid position touching two sources, a source
+// being a boundary wall or an active packed polygon; with none valid it is discarded.
+//   gravity: the lowest centroid along `gravity`; ties (within 1e-9 of the domain's
+//            scale) go to the smallest coordinate across gravity, then to the first
+//            found in the search order below.
+// A strategy over the placement engine: the candidates are the intersection points of
+// the two sources' loci (Alg. 1-2, locus_intersections), validated and certified by
+// the engine's certify() like every front placement.
+//
+// Near-linear instead of Torres's O(p^3) pair scan:
+//  - every source has a key, a lower bound of the centroid height of any polygon still
+//    to come that can touch it validly. It starts as its lowest point minus the largest
+//    circumradius, and is raised lazily to the lowest point within R_max of the source
+//    whose clearance is >= the smallest inradius (about the centroid) of the polygons
+//    still to come (lowest_room): a valid polygon's centroid is such a point. Keys only
+//    rise as particles are added, so a stale key is still a bound; it is refreshed when
+//    the source is reached and a particle was placed near it since;
+//  - a source with no such point at all is retired (sound: no polygon still to come can
+//    touch it without overlapping);
+//  - sources are reached in key order; their pairs' touching points go to a heap by
+//    height, and a point is validated only once every source not yet reached has a
+//    key above it: the first valid point is the lowest, and the search stops when the
+//    keys pass it (plus the tie band);
+//  - a source's partners come from the particle grid and the boundary locator (only
+//    those closer than the polygon's diameter can both be touched);
+//  - walls enter the queue in chunks of at most 2 R_max, so that a long wall's
+//    partners and room are found locally; a pair still uses the whole wall's locus.
+// Included only by packing/instantiate_<mode>.cpp.
+#pragma once
+#include <deque>
+#include <queue>
+#include <set>
+#include <unordered_set>
+
+#include "../engine/engine_impl.h"
+#include "afpack/geometry/locus.h"
+#include "afpack/stats/empty_disc.h"
+
+namespace afpack::detail {
+
+template <class K>
+class Heuristic_packer : Placement_engine<K> {
+  using E = Placement_engine<K>;
+  using typename E::P;
+  using E::fast, E::wall_elem, E::wall_of, E::pieces, E::instance, E::near_segments, E::certify, E::blocked,
+      E::accept, E::out_of_time;
+  using E::m_dom, E::m_p, E::m_out, E::m_tmp, E::m_segs_near, E::m_over, E::m_segs, E::m_seg_pts, E::m_loc,
+      E::m_grid, E::m_dom_mag, E::m_rmax;
+
+ public:
+  Heuristic_packer(const Domain& dom, const Pack_params& p) : E(dom, p) { this->m_repair_wall_rounding = true; }
+  Packing run();
+
+ private:
+  // Source ids: a particle id (>= 0) or -1 - k for wall chunk k.
+  struct Chunk {
+    int seg;
+    Vec2 a, b;
+    double key;
+    bool active = true;
+    char dirty = 1;  // a particle was placed near it since its last room test
+  };
+  double height(Vec2 p) const { return -dot(p, m_p.gravity); }
+  double across(Vec2 p) const { return dot(p, Vec2{-m_p.gravity.y, m_p.gravity.x}); }
+  double& key_of(int sid) { return sid >= 0 ? m_pkey[sid] : m_chunks[-1 - sid].key; }
+
+  // One list entry: the polygon and what the search needs of it.
+  struct Polygon_entry {
+    Candidate cand;
+    double diameter = 0;  // two sources farther apart than this cannot both be touched
+  };
+  static double inradius_about_centroid(const Candidate& c) {  // the offsets are about it
+    double r = HUGE_VAL;
+    const std::size_t n = c.offsets.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec2 a = c.offsets[i], e = c.offsets[(i + 1) % n] - a;
+      r = std::min(r, cross(e, -1.0 * a) / norm(e));
+    }
+    return r;
+  }
+
+  /// The locus of element el for the current polygon, built once per polygon.
+  const std::vector<P>& locus(int el, const Candidate& cand);
+  /// The pair (el_a, el_b), once per polygon: its touching points go to the heap.
+  void evaluate(int el_a, int el_b, Polygon_entry& q);
+  /// Validates the heap's points below `bound` in height order (every point not yet in
+  /// the heap is at or above it).
+  void settle(double bound, Polygon_entry& q);
+  struct Point_entry {
+    double h, t;
+    long seq;
+    Vec2 c;
+    int a, b;
+    bool operator<(const Point_entry& o) const {  // std::priority_queue: a max-heap
+      if (h != o.h) return h > o.h;
+      if (t != o.t) return t > o.t;
+      return seq > o.seq;
+    }
+  };
+  std::priority_queue<Point_entry> m_heap;
+  long m_seq = 0;
+  bool behind(int el, Vec2 c) const {
+    if (el > -10) return false;
+    const auto& w = m_seg_pts[wall_of(el)];
+    return !(cross(w[1] - w[0], c - w[0]) > 0);
+  }
+  bool lid_ok(const Candidate& cand, Vec2 c) const {
+    if (m_lid == HUGE_VAL && m_floor == -HUGE_VAL) return true;
+    for (const Vec2& o : cand.offsets) {
+      const double h = height(c + o);
+      if (h > m_lid || h < m_floor) return false;
+    }
+    return true;
+  }
+  /// Places one polygon (or discards it); true if placed.
+  bool place_one(Polygon_entry& q);
+  /// Refreshes source sid's key from the clearance (see the file comment); +inf: retire.
+  double room_floor(int sid);
+  void add_source(int sid);
+  void mark_dirty_near(Vec2 c, double r);
+
+  std::vector<Chunk> m_chunks;
+  std::vector<int> m_seg_active;  // per segment: active chunks
+  std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
+  std::vector<double> m_pkey;
+  std::vector<char> m_pactive, m_pdirty;
+  std::set<std::pair<double, int>> m_queue;  // active sources by (key, id)
+  // Per polygon: loci cache (stamp per element), visited sources, evaluated pairs.
+  unsigned m_stamp = 0;
+  std::vector<unsigned> m_locus_stamp_p, m_locus_stamp_w;
+  std::vector<int> m_locus_slot_p, m_locus_slot_w;
+  std::deque<std::vector<P>> m_pool;  // a deque: references stay valid as it grows
+  std::size_t m_pool_used = 0;
+  std::unordered_set<std::uint64_t> m_pairs_done;
+  std::vector<P> m_points;
+  std::vector<int> m_near;
+  // The best candidate of the current polygon.
+  bool m_has_best = false;
+  double m_best_h = 0, m_best_t = 0, m_best_size = 0;
+  Vec2 m_best_c;
+  int m_best_a = -2, m_best_b = -2;
+  double m_tie = 0;
+  double m_lid = HUGE_VAL, m_floor = -HUGE_VAL;  // layers: the container's top, and the band's bottom (confine)
+  // Deactivation.
+  std::unique_ptr<Clearance_field> m_field;
+  double m_inradius_min = 0;  // of the polygons still to come
+  double m_reach = 0;         // the largest circumradius still to come
+};
+
+template <class K>
+const std::vector<typename Heuristic_packer<K>::P>& Heuristic_packer<K>::locus(int el, const Candidate& cand) {
+  const bool wall = el <= -10;
+  const std::size_t idx = wall ? static_cast<std::size_t>(wall_of(el)) : static_cast<std::size_t>(el);
+  auto& stamps = wall ? m_locus_stamp_w : m_locus_stamp_p;
+  auto& slots = wall ? m_locus_slot_w : m_locus_slot_p;
+  if (stamps.size() <= idx) {
+    stamps.resize(idx + 1024, 0);
+    slots.resize(idx + 1024, -1);
+  }
+  if (stamps[idx] == m_stamp) return m_pool[slots[idx]];
+  if (m_pool_used == m_pool.size()) m_pool.emplace_back();
+  const int slot = static_cast<int>(m_pool_used++);
+  const Poly_view a = wall ? Poly_view{m_seg_pts[idx].data(), 2} : m_out.particles.poly(idx);
+  minkowski_locus<K>(a, cand.view(), m_pool[slot]);  // Alg. 1 (a polygon) or Alg. 2 (a wall)
+  stamps[idx] = m_stamp;
+  slots[idx] = slot;
+  return m_pool[slot];
+}
+
+template <class K>
+void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
+  const std::uint64_t ka = static_cast<std::uint32_t>(std::min(el_a, el_b)),
+                      kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
+  if (!m_pairs_done.insert(ka << 32 | kb).second) return;
+  ++m_out.stats.pairs_evaluated;
+  const auto& la = locus(el_a, q.cand);
+  const auto& lb = locus(el_b, q.cand);
+  locus_intersections<K>(la, lb, m_points);
+  for (const P& pt : m_points) {
+    const Vec2 c{CGAL::to_double(pt.x()), CGAL::to_double(pt.y())};
+    const double h = height(c);
+    if (m_has_best && h > m_best_h + m_tie) continue;
+    // Below a particle source's key: no polygon to come touches it validly there.
+    if ((el_a >= 0 && h < m_pkey[el_a]) || (el_b >= 0 && h < m_pkey[el_b])) continue;
+    // A centroid on or behind a wall it touches is outside (a valid one is an inradius in).
+    if (behind(el_a, c) || behind(el_b, c)) continue;
+    m_heap.push({h, across(c), m_seq++, c, el_a, el_b});
+  }
+}
+
+template <class K>
+void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
+  const double size0 = q.cand.size;
+  while (!m_heap.empty() && m_heap.top().h < bound) {
+    const Point_entry e = m_heap.top();
+    m_heap.pop();
+
+    // Popped in height order: past the first valid point's tie band nothing can win.
+    if (m_has_best && e.h > m_best_h + m_tie) {
+      m_heap = {};
+      return;
+    }
+    if (m_has_best && !(e.t < m_best_t)) continue;
+    ++m_out.stats.attempts;
+    Vec2 c = e.c;
+    instance(q.cand, c, m_tmp);
+    if (blocked({m_tmp.data(), (int)m_tmp.size()}, c, q.cand.radius, e.a, e.b)) continue;
+    const bool ok = certify(q.cand, c, e.a, e.b) && m_over.empty() && lid_ok(q.cand, c);
+    if (ok) {
+      if (!m_has_best) m_best_h = height(c);  // the band is measured from the lowest valid point
+      m_has_best = true;
+      m_best_t = across(c);
+      m_best_c = c;
+      m_best_size = q.cand.size;
+      m_best_a = e.a;
+      m_best_b = e.b;
+    }
+    if (q.cand.size != size0) q.cand.resize(size0);  // a repair may have shrunk it
+  }
+}
+
+template <class K>
+void Heuristic_packer<K>::add_source(int sid) {
+  m_queue.insert({key_of(sid), sid});
+}
+
+template <class K>
+void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
+  const auto& ps = m_out.particles;
+  const double reach = r + 2 * m_reach;
+  m_grid.query(c, reach + m_rmax, [&](int j) {
+    if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j]) m_pdirty[j] = 1;
+  });
+  // Chunks: those of the segments near the new particle, within reach along them.
+  near_segments(c, reach, m_near);
+  for (int s : m_near) {
+    const int k0 = m_seg_chunk[s], n = m_seg_chunk[s + 1] - k0;
+    const Vec2 a = m_segs[s].a, t = m_segs[s].b - a;
+    const double len = norm(t), u = dot(c - a, t) / len, w = reach + len / n;
+    const int lo = std::max(0, static_cast<int>(std::floor((u - w) / len * n)));
+    const int hi = std::min(n - 1, static_cast<int>(std::ceil((u + w) / len * n)));
+    for (int k = lo; k <= hi; ++k) m_chunks[k0 + k].dirty = 1;
+  }
+}
+
+template <class K>
+double Heuristic_packer<K>::room_floor(int sid) {
+  const auto& ps = m_out.particles;
+  m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
+  Vec2 lo, hi;
+  if (sid >= 0) {
+    const Poly_view v = ps.poly(sid);
+    lo = hi = v[0];
+    for (int i = 1; i < v.n; ++i) {
+      lo = {std::min(lo.x, v[i].x), std::min(lo.y, v[i].y)};
+      hi = {std::max(hi.x, v[i].x), std::max(hi.y, v[i].y)};
+    }
+  } else {
+    const Chunk& ch = m_chunks[-1 - sid];
+    lo = {std::min(ch.a.x, ch.b.x), std::min(ch.a.y, ch.b.y)};
+    hi = {std::max(ch.a.x, ch.b.x), std::max(ch.a.y, ch.b.y)};
+  }
+  const double r = m_reach * (1 + 1e-9);
+  ++m_out.stats.room_sweeps;
+  // The threshold a little below the smallest inradius, so that the rounding of g
+  // never prunes a valid centroid; the floor a tie band lower for the same reason.
+  const double f = lowest_room(*m_field, m_inradius_min * (1 - 1e-9), lo - Vec2{r, r}, hi + Vec2{r, r},
+                               m_p.gravity, tol::room_floor_resolution * m_inradius_min,
+                               &m_out.stats.room_evaluations);
+  return f - m_tie;
+}
+
+template <class K>
+bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
+  ++m_stamp;
+  m_pool_used = 0;
+  m_pairs_done.clear();
+  m_heap = {};
+  m_has_best = false;
+  const double D = q.diameter;
+  const auto& ps = m_out.particles;
+  std::vector<std::pair<int, double>> rekey;  // (source, old key): re-queued after the walk
+  for (auto it = m_queue.begin(); it != m_queue.end(); ++it) {
+    const int sid = it->second;
+    double key = it->first;
+    if (m_has_best && key > m_best_h + m_tie) break;
+    char& dirty = sid >= 0 ? m_pdirty[sid] : m_chunks[-1 - sid].dirty;
+    if (dirty) {
+      dirty = 0;
+      const double f = room_floor(sid);
+      if (f > key) {
+        rekey.push_back({sid, key});
+        key_of(sid) = f;
+        if (f == HUGE_VAL || (m_has_best && f > m_best_h + m_tie)) continue;
+        key = f;
+      }
+    }
+    settle(it->first, q);  // every source from here on has a key >= this one
+    if (m_has_best && key > m_best_h + m_tie) continue;
+    ++m_out.stats.sources_visited;
+
+    if (sid >= 0) {
+      const Vec2 c = ps.center[sid];
+      const double rq = ps.radius[sid] + D;
+      m_grid.query(c, rq + m_rmax, [&](int j) {
+        if (j == sid || !m_pactive[j]) return;
+        if (norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
+        evaluate(sid, j, q);
+      });
+      near_segments(c, rq, m_near);
+      for (int s : m_near)
+        if (m_seg_active[s]) evaluate(sid, wall_elem(s), q);
+    } else {
+      const Chunk& ch = m_chunks[-1 - sid];
+      const Vec2 mid = 0.5 * (ch.a + ch.b);
+      const double half = 0.5 * norm(ch.b - ch.a), rq = half + D;
+      m_grid.query(mid, rq + m_rmax, [&](int j) {
+        if (!m_pactive[j]) return;
+        if (norm(ps.center[j] - mid) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
+        evaluate(wall_elem(ch.seg), j, q);
+      });
+      near_segments(mid, rq, m_near);
+      for (int s : m_near)
+        if (s != ch.seg && m_seg_active[s]) evaluate(wall_elem(ch.seg), wall_elem(s), q);
+    }
+  }
+  settle(HUGE_VAL, q);
+  for (const auto& [sid, old] : rekey) {
+    m_queue.erase({old, sid});
+    if (key_of(sid) == HUGE_VAL) {  // no room near it: retired
+      ++m_out.stats.deactivated;
+      if (sid >= 0) m_pactive[sid] = 0;
+      else {
+        m_chunks[-1 - sid].active = false;
+        --m_seg_active[m_chunks[-1 - sid].seg];
+      }
+      continue;
+    }
+    add_source(sid);
+  }
+  if (!m_has_best) return false;
+  q.cand.resize(m_best_size);
+  instance(q.cand, m_best_c, m_tmp);
+  const bool fitted = m_best_a <= -10 || m_best_b <= -10;
+  accept(q.cand, m_best_c, fitted);
+  const int id = static_cast<int>(ps.count()) - 1;
+  double lowest = HUGE_VAL;
+  for (const Vec2& v : m_tmp) lowest = std::min(lowest, height(v));
+  m_pkey.push_back(lowest - m_reach - m_tie);
+  m_pactive.push_back(1);
+  m_pdirty.push_back(1);
+  mark_dirty_near(m_best_c, q.cand.radius);
+  add_source(id);
+  return true;
+}
+
+template <class K>
+Packing Heuristic_packer<K>::run() {
+  const auto t0 = std::chrono::steady_clock::now();
+  this->init_engine();
+  Vec2 lo, hi;
+  m_dom.bbox(lo, hi);
+  m_tie = 1e-9 * std::max(m_dom_mag, norm(hi - lo));
+  // Layers (Torres §4.3): one list each, the container's top rising by each height.
+  std::vector<Layer_params> layers = m_p.layers;
+  if (layers.empty()) layers.push_back({m_p.particles, 0, 0});
+  double h0 = HUGE_VAL;
+  for (const auto& s : m_segs) h0 = std::min({h0, height(s.a), height(s.b)});
+  // Walls in chunks of at most 2 R_max.
+  double rmax = 0;
+  for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
+  m_seg_active.assign(m_segs.size(), 0);
+  for (std::size_t s = 0; s < m_segs.size(); ++s) {
+    m_seg_chunk.push_back(static_cast<int>(m_chunks.size()));
+    const Vec2 a = m_segs[s].a, b = m_segs[s].b;
+    const int n = std::max(1, static_cast<int>(std::ceil(norm(b - a) / (2 * rmax))));
+    for (int k = 0; k < n; ++k) {
+      const Vec2 p = a + (static_cast<double>(k) / n) * (b - a), r = a + (static_cast<double>(k + 1) / n) * (b - a);
+      // The rounded chunk ends are off the line by ulps: the key is lowered by a margin.
+      const double key = std::min(height(p), height(r)) - rmax - m_tie;
+      m_chunks.push_back({static_cast<int>(s), p, r, key});
+      ++m_seg_active[s];
+    }
+  }
+  m_seg_chunk.push_back(static_cast<int>(m_chunks.size()));
+  for (std::size_t k = 0; k < m_chunks.size(); ++k) add_source(-1 - static_cast<int>(k));
+  m_field = std::make_unique<Clearance_field>(*m_loc, 2 * rmax);
+
+  double lid = h0;
+  for (std::size_t li = 0; li < layers.size(); ++li) {
+    const Layer_params& L = layers[li];
+    const bool layered = !m_p.layers.empty();
+    if (layered) {
+      if (m_p.confine) m_floor = lid;
+      lid += L.height;
+      m_lid = lid;
+    }
+    // The list: drawn until its area reaches the layer's share of the container (the
+    // domain, or the layer's band of it), or max_particles. A first pass finds its
+    // length, the smallest inradius still to come (suffix minima) and the largest size.
+    const double target = m_p.list_area > 0 && !layered ? m_p.list_area
+                                                        : (layered ? band_area(m_dom, m_p.gravity, lid - L.height, lid)
+                                                                   : m_dom.area());
+    const std::uint64_t seed = m_p.seed + 1000003ull * li;
+    std::vector<float> inr_suffix;
+    std::vector<float> reach_suffix;
+    {
+      Particle_source src(L.particles, seed);
+      Candidate c;
+      double area = 0;
+      while (area < target && static_cast<long>(m_out.particles.count() + inr_suffix.size()) < m_p.max_particles) {
+        src.next(c);
+        area += polygon_area(c.view());
+        inr_suffix.push_back(static_cast<float>(inradius_about_centroid(c)));
+        reach_suffix.push_back(static_cast<float>(c.radius));
+      }
+      for (std::size_t i = inr_suffix.size(); i-- > 1;) {
+        inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
+        reach_suffix[i - 1] = std::max(reach_suffix[i - 1], reach_suffix[i]);
+      }
+    }
+    m_out.stats.list_polygons += static_cast<long>(inr_suffix.size());
+    Particle_source src(L.particles, seed);
+    Polygon_entry q;
+    for (std::size_t i = 0; i < inr_suffix.size(); ++i) {
+      if ((i & 63) == 0 && out_of_time(t0)) {
+        m_out.stats.time_limited = true;
+        break;
+      }
+      src.next(q.cand);
+      q.cand.shape += L.shape_offset;
+      q.diameter = 2 * q.cand.radius;
+      // Rounded down to float: still a lower bound (inradius) / raised (reach).
+      m_inradius_min = std::nextafter(inr_suffix[i], 0.0f);
+      m_reach = std::nextafter(reach_suffix[i], HUGE_VALF);
+      if (!place_one(q)) ++m_out.stats.discarded;
+    }
+    if (m_out.stats.time_limited) break;
+  }
+  m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return std::move(m_out);
+}
+
+}  // namespace afpack::detail

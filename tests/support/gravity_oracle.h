@@ -1,0 +1,29 @@
+// A brute-force exact oracle for the gravity heuristic (Torres §4.1): every pair of
+// sources (all boundary segments, all particles, no distance filter), their loci built
+// independently of afpack (CGAL convex hull of the pairwise vertex differences, Epeck),
+// the loci boundaries intersected edge by edge, and each point validated by CGAL's
+// regularized Boolean operations: the polygon's interior meets no particle's and it lies
+// in the closed domain.
+#pragma once
+#include <vector>
+
+#include "afpack/domain/domain.h"
+
+namespace afpack::oracle {
+
+struct Gravity_answer {
+  bool found = false;  ///< a valid candidate at height <= stop_above exists
+  double height = 0;   ///< its height along -gravity (rounded to double)
+  Vec2 c;              ///< its centroid (rounded)
+  long candidates = 0; ///< touching points enumerated
+  /// The two sources it touches: boundary segments first (rings in order), then particles.
+  int source_a = -1, source_b = -1;
+};
+
+/// The lowest valid touching position of the polygon `offsets` (its vertices about its
+/// centroid) among `particles` in `domain`, searching candidates in height order up to
+/// stop_above.
+Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
+                                     const std::vector<Vec2>& offsets, Vec2 gravity, double stop_above);
+
+}  // namespace afpack::oracle
