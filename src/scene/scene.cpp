@@ -370,7 +370,9 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     if (!shapes.is_array() || shapes.empty()) po.fail("shapes must be a non-empty list");
     for (std::size_t i = 0; i < shapes.size(); ++i)
       pp.shapes.push_back(parse_shape(shapes[i], path + ".shapes[" + std::to_string(i) + "]", source));
-    pp.size = parse_distribution(po, "size", false);
+    // "size" may be left out when every shape has its own.
+    const bool all_own = std::all_of(pp.shapes.begin(), pp.shapes.end(), [](const Shape_spec& sh) { return sh.has_size; });
+    pp.size = all_own && !po.has("size") ? pp.shapes[0].size : parse_distribution(po, "size", false);
     pp.rotation = po.has("rotation") ? parse_distribution(po, "rotation", true) : Distribution::uniform(0, 360);
     return pp;
   };

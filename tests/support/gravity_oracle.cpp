@@ -55,7 +55,7 @@ void intersections(const std::vector<Pt>& l1, const std::vector<Pt>& l2, std::ve
 }  // namespace
 
 Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
-                                     const std::vector<Vec2>& offsets, Vec2 g, double stop_above) {
+                                     const std::vector<Vec2>& offsets, Vec2 g, double stop_above, double lid) {
   // Sources: every boundary segment and every particle.
   std::vector<std::vector<Pt>> sources;
   for (const Region& rg : domain.regions) {
@@ -106,6 +106,9 @@ Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std
   for (std::size_t idx : order) {
     const Pt& c = pts[idx];
     if (height(c) > stop_above) break;
+    bool below_lid = true;
+    for (const Vec2& o : offsets) below_lid = below_lid && height(Pt(c.x() + o.x, c.y() + o.y)) <= lid;
+    if (!below_lid) continue;
     Poly q;
     Vec2 lo{HUGE_VAL, HUGE_VAL}, hi{-HUGE_VAL, -HUGE_VAL};
     for (const Vec2& o : offsets) {

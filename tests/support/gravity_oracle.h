@@ -5,6 +5,7 @@
 // regularized Boolean operations: the polygon's interior meets no particle's and it lies
 // in the closed domain.
 #pragma once
+#include <cmath>
 #include <vector>
 
 #include "afpack/domain/domain.h"
@@ -22,8 +23,10 @@ struct Gravity_answer {
 
 /// The lowest valid touching position of the polygon `offsets` (its vertices about its
 /// centroid) among `particles` in `domain`, searching candidates in height order up to
-/// stop_above.
+/// stop_above. With a lid (multi-layer), a position is valid only if the polygon stays
+/// at or below that height.
 Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
-                                     const std::vector<Vec2>& offsets, Vec2 gravity, double stop_above);
+                                     const std::vector<Vec2>& offsets, Vec2 gravity, double stop_above,
+                                     double lid = HUGE_VAL);
 
 }  // namespace afpack::oracle

@@ -388,43 +388,49 @@ Packing Heuristic_packer<K>::run() {
   m_field = std::make_unique<Clearance_field>(*m_loc, 2 * rmax);
 
   double lid = h0;
-  for (std::size_t li = 0; li < layers.size(); ++li) {
+  // The lists, one per layer: drawn until their area reaches the layer's share of the
+  // container (the domain, or the layer's band of it), or max_particles in all. A first
+  // pass finds their lengths and, over all of them in order, the smallest inradius and
+  // the largest circumradius still to come (suffix minima and maxima): the room floors
+  // must hold for every later layer's polygons too.
+  const bool layered = !m_p.layers.empty();
+  std::vector<std::size_t> length(layers.size());
+  std::vector<float> inr_suffix, reach_suffix;
+  {
+    double top = lid;
+    for (std::size_t li = 0; li < layers.size(); ++li) {
+      top += layers[li].height;
+      const double target = layered ? band_area(m_dom, m_p.gravity, top - layers[li].height, top)
+                                    : (m_p.list_area > 0 ? m_p.list_area : m_dom.area());
+      Particle_source src(layers[li].particles, m_p.seed + 1000003ull * li);
+      Candidate c;
+      double area = 0;
+      while (area < target && static_cast<long>(inr_suffix.size()) < m_p.max_particles) {
+        src.next(c);
+        area += polygon_area(c.view());
+        inr_suffix.push_back(static_cast<float>(inradius_about_centroid(c)));
+        reach_suffix.push_back(static_cast<float>(c.radius));
+        ++length[li];
+      }
+    }
+    for (std::size_t i = inr_suffix.size(); i-- > 1;) {
+      inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
+      reach_suffix[i - 1] = std::max(reach_suffix[i - 1], reach_suffix[i]);
+    }
+  }
+  m_out.stats.list_polygons = static_cast<long>(inr_suffix.size());
+  std::size_t next = 0;  // the list entry, over all layers
+  for (std::size_t li = 0; li < layers.size() && !m_out.stats.time_limited; ++li) {
     const Layer_params& L = layers[li];
-    const bool layered = !m_p.layers.empty();
     if (layered) {
       if (m_p.confine) m_floor = lid;
       lid += L.height;
       m_lid = lid;
     }
-    // The list: drawn until its area reaches the layer's share of the container (the
-    // domain, or the layer's band of it), or max_particles. A first pass finds its
-    // length, the smallest inradius still to come (suffix minima) and the largest size.
-    const double target = m_p.list_area > 0 && !layered ? m_p.list_area
-                                                        : (layered ? band_area(m_dom, m_p.gravity, lid - L.height, lid)
-                                                                   : m_dom.area());
-    const std::uint64_t seed = m_p.seed + 1000003ull * li;
-    std::vector<float> inr_suffix;
-    std::vector<float> reach_suffix;
-    {
-      Particle_source src(L.particles, seed);
-      Candidate c;
-      double area = 0;
-      while (area < target && static_cast<long>(m_out.particles.count() + inr_suffix.size()) < m_p.max_particles) {
-        src.next(c);
-        area += polygon_area(c.view());
-        inr_suffix.push_back(static_cast<float>(inradius_about_centroid(c)));
-        reach_suffix.push_back(static_cast<float>(c.radius));
-      }
-      for (std::size_t i = inr_suffix.size(); i-- > 1;) {
-        inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
-        reach_suffix[i - 1] = std::max(reach_suffix[i - 1], reach_suffix[i]);
-      }
-    }
-    m_out.stats.list_polygons += static_cast<long>(inr_suffix.size());
-    Particle_source src(L.particles, seed);
+    Particle_source src(L.particles, m_p.seed + 1000003ull * li);
     Polygon_entry q;
-    for (std::size_t i = 0; i < inr_suffix.size(); ++i) {
-      if ((i & 63) == 0 && out_of_time(t0)) {
+    for (std::size_t i = 0; i < length[li]; ++i, ++next) {
+      if ((next & 63) == 0 && out_of_time(t0)) {
         m_out.stats.time_limited = true;
         break;
       }
@@ -432,11 +438,10 @@ Packing Heuristic_packer<K>::run() {
       q.cand.shape += L.shape_offset;
       q.diameter = 2 * q.cand.radius;
       // Rounded down to float: still a lower bound (inradius) / raised (reach).
-      m_inradius_min = std::nextafter(inr_suffix[i], 0.0f);
-      m_reach = std::nextafter(reach_suffix[i], HUGE_VALF);
+      m_inradius_min = std::nextafter(inr_suffix[next], 0.0f);
+      m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
       if (!place_one(q)) ++m_out.stats.discarded;
     }
-    if (m_out.stats.time_limited) break;
   }
   m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return std::move(m_out);
