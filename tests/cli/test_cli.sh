@@ -175,4 +175,9 @@ for f in psd.svg rose.svg coordination.svg porosity.svg voids.svg particles.vtu 
 done
 check stats-bad 1 "not certified" "$bin" stats --domain "$tmp/o/domain.wkt" --particles "$tmp/bad.wkt"
 for c in pack mesh stats verify; do check "help-$c" 0 "Example:" "$bin" "$c" --help; done
+# The gravity heuristic: its report block, the --method override, layers refused by a front.
+check gravity 0 '"discarded": ' "$bin" pack "$data/torres/gravity_5-7v.json" --out "$tmp/gr" --json
+check gravity-layers 0 '"efficiency": 0.7' "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/gl" --json
+check gravity-method 0 '"method": "gravity"' "$bin" pack "$tmp/plain.json" --out "$tmp/gm" --max-particles 200 --method gravity --json
+check layers-open 2 "the scene has layers, which only the gravity heuristic packs" "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/glo" --method open
 exit $fail
