@@ -24,11 +24,35 @@ find_library(CHOLMOD_LIB cholmod)
 find_path(CHOLMOD_INCLUDE cholmod.h PATH_SUFFIXES suitesparse)
 find_package(benchmark QUIET)
 
-# Same bits on every machine: no fused multiply-add contraction (determinism).
-set(AFPACK_WARNINGS -Wall -Wextra -Wpedantic -Werror -ffp-contract=off)
+# The sanitized build (tools/test runs it after the plain one): AddressSanitizer and
+# UndefinedBehaviorSanitizer over everything, CGAL's assertions on as in every build;
+# with AFPACK_FUZZ (clang) also libFuzzer's coverage, and the fuzz targets are built.
+option(AFPACK_SANITIZE "Build with ASan and UBSan" OFF)
+option(AFPACK_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(AFPACK_SANITIZE)
+  # Recoverable UBSan checks (halt_on_error=1 in tools/test stops at the first): a
+  # suppression (tests/sanitizer/ubsan.supp) only applies to recoverable ones.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(AFPACK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+# Same bits on every machine: no fused multiply-add contraction (determinism). -Werror in
+# the GCC build; clang (the sanitized build) reports but does not fail on warnings.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(AFPACK_WARNINGS -Wall -Wextra -Wpedantic -Werror -ffp-contract=off)
+else()
+  set(AFPACK_WARNINGS -Wall -Wextra -ffp-contract=off)
+endif()
 # Units that instantiate CGAL's Boolean operations trip GCC 12 false positives inside
 # CGAL's own headers (array-bounds, maybe-uninitialized); only those units relax them.
-set(AFPACK_CGAL_HEAVY -Wno-array-bounds -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(AFPACK_CGAL_HEAVY -Wno-array-bounds -Wno-maybe-uninitialized)
+else()
+  set(AFPACK_CGAL_HEAVY "")
+endif()
 
 # Geometry core: one translation unit per kernel instantiates all templated code.
 add_library(afpack_core STATIC
@@ -64,4 +88,7 @@ target_compile_options(afpack PRIVATE ${AFPACK_WARNINGS})
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(tools)
+option(AFPACK_BUILD_TOOLS "Build the hand-run benchmarks and harnesses (tools/)" ON)
+if(AFPACK_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()

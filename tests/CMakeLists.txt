@@ -5,12 +5,19 @@ target_link_libraries(afpack_testlib PUBLIC afpack_core)
 target_compile_options(afpack_testlib PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
 
 include(GoogleTest)
+# Test executables whose name is in AFPACK_SLOW_TESTS get the label "slow" (left out of
+# the sanitized run).
+set(AFPACK_SLOW_TESTS test_completeness test_gravity_oracle)
 function(afpack_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE afpack_core afpack_testlib GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
   target_compile_definitions(${name} PRIVATE AFPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(name IN_LIST AFPACK_SLOW_TESTS)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 afpack_test(test_core core/test_detmath.cpp core/test_distribution.cpp core/test_shape.cpp)
@@ -22,8 +29,35 @@ afpack_test(test_hard_cases packing/test_hard_cases.cpp)
 afpack_test(test_open_form packing/test_open_form.cpp)
 afpack_test(test_completeness packing/test_completeness.cpp)
 afpack_test(test_gravity packing/test_gravity.cpp)
+afpack_test(test_gravity_oracle packing/test_gravity_oracle.cpp)
 add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:afpack> ${PROJECT_SOURCE_DIR}/data)
 afpack_test(test_mesh mesh/test_mesh.cpp)
 afpack_test(test_mesh_io mesh/test_mesh_io.cpp)
 afpack_test(test_vem effects/test_vem.cpp)
 afpack_test(test_stats stats/test_packing_stats.cpp)
+
+# The CLI contract is slow too (seed sweeps are in test_completeness).
+set_tests_properties(cli.contract PROPERTIES LABELS slow)
+
+# Fuzz targets (tests/fuzz): every build replays the seed corpus and the regression
+# inputs through a plain main(); the clang build (AFPACK_FUZZ) also fuzzes each target
+# for AFPACK_FUZZ_SECONDS (label fuzz).
+set(AFPACK_FUZZ_SECONDS 60 CACHE STRING "Seconds per fuzz target in ctest")
+foreach(t scene wkt verify geometry)
+  set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${t})
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${t})
+    list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${t})
+  endif()
+  add_executable(replay_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
+  target_link_libraries(replay_${t} PRIVATE afpack_core afpack_testlib)
+  target_compile_options(replay_${t} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
+  add_test(NAME fuzz_corpus.${t} COMMAND replay_${t} ${inputs})
+  if(AFPACK_FUZZ)
+    add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp)
+    target_link_libraries(fuzz_${t} PRIVATE afpack_core afpack_testlib)
+    target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:fuzz_${t}>
+             ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${t} ${AFPACK_FUZZ_SECONDS})
+    set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz TIMEOUT 900)
+  endif()
+endforeach()

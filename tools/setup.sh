@@ -4,7 +4,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 pkgs=(build-essential cmake libcgal-dev libgmp-dev libmpfr-dev libboost-dev libgtest-dev
-      libbenchmark-dev nlohmann-json3-dev libeigen3-dev libmuparser-dev libsuitesparse-dev)
+      libbenchmark-dev nlohmann-json3-dev libeigen3-dev libmuparser-dev libsuitesparse-dev
+      clang libclang-rt-14-dev libfuzzer-14-dev)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,8 +15,8 @@ class Cell_index {
   /// Cells of side >= h over [lo, hi]; the side grows if needed to keep at most
   /// max_cells cells (sparse domains then cost more per query, never memory).
   void init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells);
-  int cx(double x) const { return clampi(static_cast<long>(std::floor((x - m_lo.x) / m_h)), m_nx); }
-  int cy(double y) const { return clampi(static_cast<long>(std::floor((y - m_lo.y) / m_h)), m_ny); }
+  int cx(double x) const { return clampd(std::floor((x - m_lo.x) / m_h), m_nx); }
+  int cy(double y) const { return clampd(std::floor((y - m_lo.y) / m_h), m_ny); }
   int cell(int ix, int iy) const { return iy * m_nx + ix; }
   std::int64_t cells() const { return static_cast<std::int64_t>(m_nx) * m_ny; }
   int nx() const { return m_nx; }
@@ -25,7 +25,9 @@ class Cell_index {
   Vec2 centre(int ix, int iy) const { return {m_lo.x + (ix + 0.5) * m_h, m_lo.y + (iy + 0.5) * m_h}; }
 
  private:
-  static int clampi(long v, int n) { return v < 0 ? 0 : (v >= n ? n - 1 : static_cast<int>(v)); }
+  // Clamped before the conversion: a query box may reach +-inf (UBSan found the cast of
+  // -inf to long in a hard case), and NaN goes to cell 0.
+  static int clampd(double v, int n) { return !(v >= 0) ? 0 : (v >= n ? n - 1 : static_cast<int>(v)); }
   Vec2 m_lo;
   double m_h = 1;
   int m_nx = 1, m_ny = 1;

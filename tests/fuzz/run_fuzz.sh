@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Runs one libFuzzer target for a fixed time on a scratch copy of its seed corpus:
+#   run_fuzz.sh FUZZER SEED_CORPUS_DIR SECONDS
+# Fails on any crash, sanitizer report, leak or hang (per-input timeout 10 s); prints
+# libFuzzer's final statistics (executions, coverage) for the README's table.
+set -euo pipefail
+fuzzer="$1"; seeds="$2"; secs="$3"
+work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
+cp -r "$seeds"/. "$work/"
+cd "$work"
+"$fuzzer" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
+  -artifact_prefix="$work/" "$work" 2>&1 | grep -E "^(#[0-9]+ +DONE|stat::|INFO: Seed|==[0-9]+==ERROR|SUMMARY|Done)" || true
+if ls "$work"/crash-* "$work"/timeout-* "$work"/leak-* "$work"/oom-* >/dev/null 2>&1; then
+  echo "FAIL: findings:"; ls "$work"/crash-* "$work"/timeout-* "$work"/leak-* "$work"/oom-* 2>/dev/null
+  for f in "$work"/crash-* "$work"/timeout-* "$work"/leak-* "$work"/oom-*; do [ -f "$f" ] && base64 -w0 "$f" && echo; done
+  exit 1
+fi
+echo "corpus: $(ls "$work" | wc -l) inputs"
