@@ -154,6 +154,19 @@ out="$(trap '' XFSZ; ulimit -f 20; "$bin" pack "$data/default.json" --out "$tmp/
 [ "$rc" = 2 ] && grep -q "sg/.*: write failed (File too large)" <<<"$out" || { echo "FAIL: failing write: exit $rc: $out"; fail=1; }
 cmp -s "$tmp/sg/particles.wkt" "$tmp/sg_before.wkt" || { echo "FAIL: a failed write changed the previous output"; fail=1; }
 ls -d "$tmp"/sg.partial.* > /dev/null 2>&1 && { echo "FAIL: a failed write left a staging directory"; fail=1; }
+# An output path that is a file, below a file, or not writable: exit 2 naming it, the file
+# untouched. (Root ignores permissions: a read-only file system stands in for it.)
+echo keep > "$tmp/afile"
+check out-is-file 2 "afile: exists and is not a directory" "$bin" pack "$tmp/plain.json" --out "$tmp/afile" --max-particles 50
+[ "$(cat "$tmp/afile")" = keep ] || { echo "FAIL: --out onto a file changed it"; fail=1; }
+check out-below-file 2 "afile/sub: cannot create output directory (Not a directory)" "$bin" pack "$tmp/plain.json" --out "$tmp/afile/sub" --max-particles 50
+if [ "$(id -u)" = 0 ]; then
+  check out-not-writable 2 "/proc/afpack_out: cannot create output directory" "$bin" pack "$tmp/plain.json" --out /proc/afpack_out --max-particles 50
+else
+  mkdir -p "$tmp/ro" && chmod 555 "$tmp/ro"
+  check out-not-writable 2 "ro/out: cannot create output directory (Permission denied)" "$bin" pack "$tmp/plain.json" --out "$tmp/ro/out" --max-particles 50
+  chmod 755 "$tmp/ro"
+fi
 # Limits, each exit 2 before any work, naming the field.
 cat > "$tmp/far.json" <<'JSON'
 {"domain": {"wkt": "POLYGON((1e16 0, 1.0000000001e16 0, 1.0000000001e16 1e6, 1e16 1e6, 1e16 0))"}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"fixed": 1}}}
