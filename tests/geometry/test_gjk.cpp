@@ -21,16 +21,30 @@ TEST(Gjk, KnownAnswers) {
   EXPECT_NEAR(g.distance, std::sqrt(2.0) * 1.5, 1e-15);  // from (1,1) to the edge x+y=5
 }
 
+// Under AddressSanitizer the exact oracle runs about 100x slower: a tenth of the sample
+// (the full million is tools/gjk_crosscheck).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kSample = 250;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr int kSample = 250;
+#else
+constexpr int kSample = 2500;
+#endif
+#else
+constexpr int kSample = 2500;
+#endif
+
 TEST(Gjk, CrosscheckSampleNoDisagreementOutsideBand) {
   Rng rng(31);
   for (const std::string& fam : oracle::pair_families())
     for (bool far : {false, true}) {
       oracle::Crosscheck_counts c;
-      for (int i = 0; i < 2500; ++i) oracle::crosscheck(oracle::make_pair(fam, far, rng), c);
+      for (int i = 0; i < kSample; ++i) oracle::crosscheck(oracle::make_pair(fam, far, rng), c);
       EXPECT_EQ(c.disagree_outside, 0) << fam << (far ? "_far" : "");
       EXPECT_EQ(c.distance_errors, 0) << fam << (far ? "_far" : "");
       if (fam == "random") {
-        EXPECT_GT(c.outside_band, 2000);  // the sample is not vacuous
+        EXPECT_GT(c.outside_band, kSample * 4 / 5);  // the sample is not vacuous
       }
     }
 }
