@@ -8,8 +8,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "afpack/core/error.h"
+#include "afpack/core/tolerances.h"
 
 namespace afpack {
 
@@ -88,9 +90,19 @@ void Domain::validate(const std::string& src) {
     for (std::size_t k = 0; k <= reg.holes.size(); ++k) {
       Ring& r = k == 0 ? reg.outer : reg.holes[k - 1];
       const std::string name = ring_name(g, k);
-      for (std::size_t i = 0; i < r.size(); ++i)
+      for (std::size_t i = 0; i < r.size(); ++i) {
         if (!std::isfinite(r[i].x) || !std::isfinite(r[i].y))
           throw Input_error(src + ": " + name + " vertex " + std::to_string(i + 1) + " is not a finite number");
+        // Beyond it CGAL's sweep met an assertion (the fuzzer: coordinates near 1e165).
+        const double c = std::max(std::fabs(r[i].x), std::fabs(r[i].y));
+        if (c > tol::max_coordinate) {
+          char b[32];
+          std::snprintf(b, sizeof b, "%.6g", c);
+          throw Input_error(src + ": polygon " + std::to_string(g) + (k ? " hole " + std::to_string(k - 1) : " outer ring") +
+                            " vertex " + std::to_string(i) + " has a coordinate of " + b +
+                            ", beyond +-1e15 where the double filters' error bounds hold (shift or scale the domain)");
+        }
+      }
       clean_ring(r);
       if (r.size() < 3) throw Input_error(src + ": " + name + " has zero area (fewer than 3 distinct non-collinear vertices)");
       std::vector<P> pts;

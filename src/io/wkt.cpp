@@ -7,6 +7,7 @@
 #include <cstdlib>
 
 #include "afpack/core/error.h"
+#include "afpack/core/tolerances.h"
 
 namespace afpack {
 
@@ -158,6 +159,11 @@ std::vector<Ring> parse_wkt_particles(const std::string& text, const std::string
       Region g = parse_polygon_body(lx);
       if (!g.holes.empty()) lx.fail("a particle must not have holes");
       if (!lx.at_end()) lx.fail("unexpected text after the polygon");
+      // As for domains (Domain::validate): beyond it the exact predicates' filters overflow
+      // (the fuzzer: coordinates near 1e308 reached CGAL's Mpzf with an infinity).
+      for (const Vec2& v : g.outer)
+        if (std::max(std::fabs(v.x), std::fabs(v.y)) > tol::max_coordinate)
+          lx.fail("a coordinate beyond +-1e15, where the double filters' error bounds hold");
       out.push_back(std::move(g.outer));
     }
     start = end + 1;

@@ -1,11 +1,23 @@
 #include "afpack/packing/grid.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace afpack {
 
+// Extents that overflow (coordinates near 1e308 in a hostile particle file: the fuzzer
+// found the cast of inf cells to int) or a non-positive cell side give a single cell.
+static bool sane(Vec2 lo, Vec2 hi, double h) {
+  return std::isfinite(hi.x - lo.x) && std::isfinite(hi.y - lo.y) && h > 0 && std::isfinite(h);
+}
+
 void Cell_index::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
   m_lo = lo;
+  if (!sane(lo, hi, h)) {
+    m_h = HUGE_VAL;
+    m_nx = m_ny = 1;
+    return;
+  }
   const double w = std::max(hi.x - lo.x, h), ht = std::max(hi.y - lo.y, h);
   m_h = h;
   while ((w / m_h + 1) * (ht / m_h + 1) > static_cast<double>(max_cells)) m_h *= 1.5;
@@ -15,6 +27,7 @@ void Cell_index::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
 
 void Particle_grid::init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells) {
   m_lo = lo;
+  if (!sane(lo, hi, h)) hi = lo, h = HUGE_VAL;  // one cell
   m_h = h;
   const double nx = std::floor(std::max(hi.x - lo.x, h) / h) + 1, ny = std::floor(std::max(hi.y - lo.y, h) / h) + 1;
   // Beyond 2^62 cells the keys would overflow: such a grid is coarsened (never in practice).

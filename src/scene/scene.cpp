@@ -243,7 +243,6 @@ std::string read_file(const std::string& path) {
 // Coordinates: the double filters' error bounds (Higham's gamma_n, Shewchuk's static
 // bounds) need products of coordinates far from overflow, and a tolerance of 16 ulps of
 // the coordinates must stay small against the particles.
-constexpr double max_coordinate = 1e15;
 constexpr double min_size_over_coordinates = 1e-10;  // ulp(x) is 2.2e-16 |x|: 1e6 ulps per size
 constexpr std::size_t max_ring_vertices = 10000000, max_particle_vertices = 1000;
 constexpr double bytes_per_particle = 800, bytes_per_particle_mesh = 1700;  // measured peaks (README)
@@ -267,14 +266,8 @@ void check_limits(const Scene& sc, bool max_given) {
         throw Input_error(src + ": domain: polygon " + std::to_string(g) + (k ? " hole " + std::to_string(k - 1) : " outer ring") +
                           " has " + std::to_string(r.size()) + " vertices, more than the limit of " +
                           std::to_string(max_ring_vertices));
-      for (std::size_t v = 0; v < r.size(); ++v) {
-        const double c = std::max(std::abs(r[v].x), std::abs(r[v].y));
-        if (c > max_coordinate)
-          throw Input_error(src + ": domain: polygon " + std::to_string(g) + (k ? " hole " + std::to_string(k - 1) : " outer ring") +
-                            " vertex " + std::to_string(v) + " has a coordinate of " + num_g(c) +
-                            ", beyond +-1e15 where the double filters' error bounds hold (shift or scale the domain)");
-        cmax = std::max(cmax, c);
-      }
+      // (Coordinates beyond tol::max_coordinate are refused by Domain::validate.)
+      for (std::size_t v = 0; v < r.size(); ++v) cmax = std::max({cmax, std::abs(r[v].x), std::abs(r[v].y)});
     }
   }
   if (total > max_ring_vertices)

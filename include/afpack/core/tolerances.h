@@ -57,4 +57,8 @@ constexpr double touch_report = 1e-9;
 /// the smallest inradius to come. Coarser is cheaper and only lowers the bound.
 constexpr double room_floor_resolution = 0.02;
 
+/// Largest coordinate magnitude a domain may have: the double filters' static error
+/// bounds need products of coordinates far from overflow (Domain::validate enforces it).
+constexpr double max_coordinate = 1e15;
+
 }  // namespace afpack::tol

@@ -76,7 +76,7 @@ class Particle_grid {
   std::int64_t ix(double x) const { return clamp(std::floor((x - m_lo.x) / m_h), m_nx); }
   std::int64_t iy(double y) const { return clamp(std::floor((y - m_lo.y) / m_h), m_ny); }
   static std::int64_t clamp(double v, std::int64_t n) {
-    return v < 0 ? 0 : (v >= static_cast<double>(n) ? n - 1 : static_cast<std::int64_t>(v));
+    return !(v >= 0) ? 0 : (v >= static_cast<double>(n) ? n - 1 : static_cast<std::int64_t>(v));  // NaN: 0
   }
   std::size_t find(std::int64_t key) const {  // open addressing, linear probing
     std::size_t k = static_cast<std::size_t>((static_cast<std::uint64_t>(key) * 0x9E3779B97F4A7C15ull) >> 20) & m_mask;
