@@ -9,10 +9,12 @@ work="$(mktemp -d)"; trap 'rm -rf "$work"' EXIT
 cp -r "$seeds"/. "$work/"
 cd "$work"
 "$fuzzer" -max_total_time="$secs" -timeout=10 -rss_limit_mb=2048 -max_len=4096 -print_final_stats=1 \
-  -artifact_prefix="$work/" "$work" 2>&1 | grep -E "^(#[0-9]+ +DONE|stat::|INFO: Seed|==[0-9]+==ERROR|SUMMARY|Done)" || true
-if ls "$work"/crash-* "$work"/timeout-* "$work"/leak-* "$work"/oom-* >/dev/null 2>&1; then
-  echo "FAIL: findings:"; ls "$work"/crash-* "$work"/timeout-* "$work"/leak-* "$work"/oom-* 2>/dev/null
-  for f in "$work"/crash-* "$work"/timeout-* "$work"/leak-* "$work"/oom-*; do [ -f "$f" ] && base64 -w0 "$f" && echo; done
+  -artifact_prefix="$work/found-" "$work" 2>&1 | grep -E "DONE|stat::|INFO: Seed|ERROR|SUMMARY|Done|runtime error|what\(\)" || true
+found=("$work"/found-*)
+if [ -e "${found[0]}" ]; then
+  # Each input that failed, in base64: save it under tests/fuzz/regressions/<target>/.
+  echo "FAIL: ${#found[@]} finding(s):"
+  for f in "${found[@]}"; do echo "$(basename "$f"): $(base64 -w0 "$f")"; done
   exit 1
 fi
 echo "corpus: $(ls "$work" | wc -l) inputs"
