@@ -55,17 +55,8 @@ double smallest_inradius(const Particle_params& p) {
   for (const Shape_spec& s : p.shapes) {
     if (!(s.fraction > 0)) continue;
     const double smin = s.has_size ? s.size.min : p.size.min;
-    double d = HUGE_VAL;
-    if (s.random_min > 0 || s.jitter >= 0) {
-      continue;  // drawn anew each time: no fixed inradius
-    } else {
-      const Poly_view v = s.ref.view();
-      for (int i = 0; i < v.n; ++i) {
-        const Vec2 a = v[i], t = v[(i + 1) % v.n] - a;
-        d = std::min(d, cross(t, Vec2{0, 0} - a) / norm(t));
-      }
-    }
-    r = std::min(r, d * smin);
+    if (s.random_min > 0 || s.jitter >= 0) continue;  // drawn anew each time: no fixed inradius
+    r = std::min(r, inradius_about_origin(s.ref.view()) * smin);
   }
   return r;
 }

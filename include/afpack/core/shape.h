@@ -43,6 +43,10 @@ void transform_shape(const Shape& ref, double alpha, double l1, double l2, std::
 double circumradius(Poly_view offsets);
 /// Signed area (positive for CCW).
 double polygon_area(Poly_view p);
+/// Distance from the origin to the nearest edge line of a convex CCW polygon (its
+/// inradius about the origin, when the origin is inside: shapes and offsets are about
+/// their reference point).
+double inradius_about_origin(Poly_view p);
 /// Area centroid.
 Vec2 polygon_centroid(Poly_view p);
 /// Direction of the major principal axis of the second moment of area, degrees in

@@ -70,16 +70,6 @@ class Heuristic_packer : Placement_engine<K> {
     Candidate cand;
     double diameter = 0;  // two sources farther apart than this cannot both be touched
   };
-  static double inradius_about_centroid(const Candidate& c) {  // the offsets are about it
-    double r = HUGE_VAL;
-    const std::size_t n = c.offsets.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      const Vec2 a = c.offsets[i], e = c.offsets[(i + 1) % n] - a;
-      r = std::min(r, cross(e, -1.0 * a) / norm(e));
-    }
-    return r;
-  }
-
   /// The locus of element el for the current polygon, built once per polygon.
   const std::vector<P>& locus(int el, const Candidate& cand);
   /// The pair (el_a, el_b), once per polygon: its touching points go to the heap.
@@ -195,7 +185,6 @@ void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
   while (!m_heap.empty() && m_heap.top().h < bound) {
     const Point_entry e = m_heap.top();
     m_heap.pop();
-
     // Popped in height order: past the first valid point's tie band nothing can win.
     if (m_has_best && e.h > m_best_h + m_tie) {
       m_heap = {};
@@ -408,7 +397,7 @@ Packing Heuristic_packer<K>::run() {
       while (area < target && static_cast<long>(inr_suffix.size()) < m_p.max_particles) {
         src.next(c);
         area += polygon_area(c.view());
-        inr_suffix.push_back(static_cast<float>(inradius_about_centroid(c)));
+        inr_suffix.push_back(static_cast<float>(inradius_about_origin(c.view())));
         reach_suffix.push_back(static_cast<float>(c.radius));
         ++length[li];
       }
