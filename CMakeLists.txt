@@ -68,7 +68,7 @@ add_library(afpack_core STATIC
   src/effects/vem.cpp src/effects/effects_common.cpp src/effects/diffusion.cpp
   src/effects/effective_conductivity.cpp src/effects/registry.cpp
   src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/stats/empty_disc.cpp src/io/outputs.cpp src/io/mesh_exports.cpp
-  src/io/svg_plot.cpp src/stats/packing_stats.cpp)
+  src/io/svg_plot.cpp src/io/lmgc90.cpp src/stats/packing_stats.cpp)
 target_include_directories(afpack_core PUBLIC include PRIVATE src)
 target_link_libraries(afpack_core PUBLIC CGAL::CGAL Threads::Threads nlohmann_json::nlohmann_json
                       PRIVATE Eigen3::Eigen ${MUPARSER_LIB})

@@ -16,6 +16,7 @@
 #include "afpack/core/error.h"
 #include "afpack/core/memory.h"
 #include "afpack/core/shape.h"
+#include "afpack/io/lmgc90.h"
 #include "afpack/io/mesh_exports.h"
 #include "afpack/io/outputs.h"
 #include "afpack/effects/effect.h"
@@ -38,7 +39,8 @@ const char* usage =
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
     "              [--method open|closed|gravity] [--time-limit S] [--json] [--quiet]\n"
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
-    "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files)\n"
+    "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files, \"BODIES.DAT\"\n"
+    "      the LMGC90 bodies)\n"
     "      atomically; prints a summary (--json: the full report); on a terminal a progress line on\n"
     "      stderr (--quiet: none). --time-limit S stops the packing after S seconds with a certified\n"
     "      partial packing, marked \"complete\": false in the report. Exit 0, or 1 if the exact verifier finds a\n"
@@ -467,6 +469,12 @@ int cmd_pack(int argc, char** argv) {
   }
   if (sc.wants("packing.svg"))
     stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg, sc.wants_mesh() ? &coordination : nullptr));
+  if (sc.wants("BODIES.DAT")) {
+    Polygon_list pl;
+    pl.verts = pk.particles.verts;
+    pl.first = pk.particles.first;
+    stage.add("BODIES.DAT", lmgc90_bodies(pl, std::vector<int>(pk.particles.shape.begin(), pk.particles.shape.end())));
+  }
   if (sc.wants("particles.csv"))
     stage.add("particles.csv", particles_csv(pk.particles, names, sc.wants_mesh() ? &coordination : nullptr));
   const std::string report = r.dump(2) + "\n";

@@ -491,7 +491,7 @@ const std::vector<std::string>& output_names() {
                                              "mesh_veamy.txt", "mesh_torres.txt", "contacts.csv", "mesh.svg",
                                              "field.svg", "flux.svg", "stats", "psd.svg", "rose.svg",
                                              "coordination.svg", "porosity.svg", "voids.svg",
-                                             "particles.vtu"};
+                                             "particles.vtu", "BODIES.DAT"};
   return v;
 }
 const std::vector<std::string>& stats_output_names() {

@@ -193,4 +193,12 @@ check gravity 0 '"discarded": ' "$bin" pack "$data/torres/gravity_5-7v.json" --o
 check gravity-layers 0 '"efficiency": 0.7' "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/gl" --json
 check gravity-method 0 '"method": "gravity"' "$bin" pack "$tmp/plain.json" --out "$tmp/gm" --max-particles 200 --method gravity --json
 check layers-open 2 "the scene has layers, which only the gravity heuristic packs" "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/glo" --method open
+# The LMGC90 export: one $bdyty per particle of the report, listed in the summary.
+cat > "$tmp/lmgc.json" <<'JSON'
+{"domain": {"type": "rectangle", "width": 20, "height": 20}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 1.0, "max": 1.2}}, "outputs": ["BODIES.DAT"]}
+JSON
+check lmgc90 0 "BODIES.DAT" "$bin" pack "$tmp/lmgc.json" --out "$tmp/lm"
+n_bodies="$(grep -c '^\$bdyty' "$tmp/lm/BODIES.DAT")"
+n_report="$(grep -m1 '"particles": [0-9]' "$tmp/lm/report.json" | tr -dc 0-9)"
+[ -n "$n_report" ] && [ "$n_bodies" = "$n_report" ] || { echo "FAIL: BODIES.DAT has $n_bodies bodies, the report $n_report particles"; fail=1; }
 exit $fail
