@@ -64,7 +64,7 @@ add_library(afpack_core STATIC
   src/packing/particle_source.cpp src/packing/grid.cpp src/packing/inner_centre.cpp
   src/packing/particle_set.cpp src/packing/pack.cpp
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp
-  src/mesh/contacts.cpp src/mesh/weld.cpp src/mesh/topology.cpp src/mesh/mesh.cpp src/mesh/mesh_report.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp
+  src/mesh/contacts.cpp src/mesh/weld.cpp src/mesh/topology.cpp src/mesh/mesh.cpp src/mesh/mesh_report.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp src/mesh/refine.cpp
   src/effects/vem.cpp src/effects/effects_common.cpp src/effects/diffusion.cpp
   src/effects/effective_conductivity.cpp src/effects/registry.cpp
   src/scene/scene.cpp src/verify/verify.cpp src/stats/boundary_gap.cpp src/stats/empty_disc.cpp src/io/outputs.cpp src/io/mesh_exports.cpp
@@ -80,7 +80,7 @@ if(CHOLMOD_LIB AND CHOLMOD_INCLUDE)
 endif()
 target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
 # The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
-set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")
+set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp src/mesh/refine.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")
 
 add_executable(afpack src/cli/main.cpp)
 target_link_libraries(afpack PRIVATE afpack_core nlohmann_json::nlohmann_json)

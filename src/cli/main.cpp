@@ -292,9 +292,14 @@ std::string human_summary(const nlohmann::ordered_json& r, const std::string& di
   if (r.contains("effects"))
     for (auto it = r["effects"].begin(); it != r["effects"].end(); ++it) {
       const auto& e = it.value();
-      if (e.contains("k_eff"))
-        std::snprintf(b, sizeof b, "  %s: k_eff %.4g along %s\n", it.key().c_str(), e["k_eff"].get<double>(),
-                      e["direction"].get<std::string>().c_str());
+      if (e.contains("k_eff") && e["hashin_shtrikman"].is_object())
+        std::snprintf(b, sizeof b, "  %s: k_eff %.4g along %s (Hashin-Shtrikman [%.4g, %.4g]%s; refine %d)\n",
+                      it.key().c_str(), e["k_eff"].get<double>(), e["direction"].get<std::string>().c_str(),
+                      e["hashin_shtrikman"]["lower"].get<double>(), e["hashin_shtrikman"]["upper"].get<double>(),
+                      e["within_hashin_shtrikman"].get<bool>() ? "" : ", OUTSIDE: refine more", e["refine"].get<int>());
+      else if (e.contains("k_eff"))
+        std::snprintf(b, sizeof b, "  %s: k_eff %.4g along %s (refine %d)\n", it.key().c_str(), e["k_eff"].get<double>(),
+                      e["direction"].get<std::string>().c_str(), e["refine"].get<int>());
       else
         std::snprintf(b, sizeof b, "  %s: u in [%.4g, %.4g], mean %.4g (%ld unknowns, %s)\n", it.key().c_str(),
                       e["u_min"].get<double>(), e["u_max"].get<double>(), e["u_mean"].get<double>(),

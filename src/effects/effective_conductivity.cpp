@@ -17,20 +17,22 @@ class Effective_conductivity : public Effect {
  public:
   Conductivity k;
   int axis = 0;  // 0 = x, 1 = y
+  int refine = 0;
   std::string field;
 
   const char* type() const override { return "effective_conductivity"; }
 
   Effect_result run(const Effect_context& ctx, const std::function<bool(const std::string&)>&) const override {
     const auto t0 = std::chrono::steady_clock::now();
-    const Mesh& m = ctx.mesh;
+    const Solve_mesh sm = make_solve_mesh(ctx.mesh, refine, field);
+    const Mesh& m = sm.mesh();
     auto coord = [&](Vec2 p) { return axis == 0 ? p.x : p.y; };
     double lo = std::numeric_limits<double>::infinity(), hi = -lo, ext = 0;
     for (const Vec2& p : m.points) lo = std::min(lo, coord(p)), hi = std::max(hi, coord(p));
     for (const Vec2& p : m.points) ext = std::max({ext, std::abs(p.x), std::abs(p.y)});
     const double L = hi - lo, tol = 1e-9 * L + 16 * std::numeric_limits<double>::epsilon() * ext;
     Vem_problem p;
-    p.k = k.per_cell(ctx);
+    p.k = sm.per_solve_cell(k.per_cell(ctx));
     p.fixed.assign(m.points.size(), 0);
     p.g.assign(m.points.size(), 0);
     long n_lo = 0, n_hi = 0;
@@ -70,6 +72,8 @@ class Effective_conductivity : public Effect {
     } else {
       r["hashin_shtrikman"] = nullptr;  // more than two phases
     }
+    r["refine"] = refine;
+    r["cells_solved"] = m.cells();
     r["unknowns"] = s.unknowns;
     r["solver"] = s.solver;
     r["residual"] = s.residual;
@@ -84,13 +88,14 @@ class Effective_conductivity : public Effect {
 
 std::unique_ptr<Effect> make_effective_conductivity(const nlohmann::json& j, const std::string& path,
                                                     const std::string& src, const std::vector<std::string>& shapes) {
-  const Obj o(j, path, src, {"type", "conductivity", "direction"});
+  const Obj o(j, path, src, {"type", "conductivity", "direction", "refine"});
   auto e = std::make_unique<Effective_conductivity>();
   e->field = src + ": " + path;
   e->k = Conductivity::parse(o, "conductivity", shapes);
   const std::string d = o.str("direction", "x");
   if (d != "x" && d != "y") throw Input_error(src + ": " + o.field("direction") + ": must be \"x\" or \"y\"");
   e->axis = d == "y";
+  e->refine = parse_refine(o);
   return e;
 }
 

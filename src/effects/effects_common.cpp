@@ -46,6 +46,35 @@ std::vector<double> Conductivity::per_cell(const Effect_context& ctx) const {
   return k;
 }
 
+std::vector<double> Solve_mesh::per_solve_cell(const std::vector<double>& v) const {
+  if (!levels) return v;
+  std::vector<double> out(refined.parent.size());
+  for (std::size_t t = 0; t < out.size(); ++t) out[t] = v[refined.parent[t]];
+  return out;
+}
+
+std::vector<Vec2> Solve_mesh::per_medium_cell(const std::vector<Vec2>& v) const {
+  if (!levels) return v;
+  std::vector<Vec2> out(medium.cells(), Vec2{0, 0});
+  for (std::size_t t = 0; t < v.size(); ++t) out[refined.parent[t]] = out[refined.parent[t]] + refined.mesh.area[t] * v[t];
+  for (std::size_t c = 0; c < out.size(); ++c) out[c] = (1 / medium.area[c]) * out[c];
+  return out;
+}
+
+int parse_refine(const Obj& o) { return static_cast<int>(o.integer("refine", 0, 6, 0)); }
+
+Solve_mesh make_solve_mesh(const Mesh& m, int levels, const std::string& field) {
+  if (levels > 0) {
+    const double n = refined_triangles(m, levels);
+    if (n > 2e7) {
+      char b[160];
+      std::snprintf(b, sizeof b, ".refine: %d levels would solve on %.3g triangles, above the limit of 2e7", levels, n);
+      throw Input_error(field + b);
+    }
+  }
+  return Solve_mesh{m, levels, levels ? refine_mesh(m, levels) : Refined_mesh{}};
+}
+
 Expression::Expression(const std::string& text, const std::string& field)
     : m_parser(std::make_shared<mu::Parser>()), m_x(std::make_shared<double>(0.5)), m_y(std::make_shared<double>(0.5)) {
   try {

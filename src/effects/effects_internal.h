@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "afpack/effects/effect.h"
+#include "afpack/mesh/refine.h"
 #include "afpack/scene/json_fields.h"
 
 namespace mu {
@@ -44,6 +45,23 @@ class Expression {
 
 /// A number or an expression field.
 Expression number_or_expression(const Obj& o, const std::string& key);
+
+/// The mesh an effect solves on: the medium itself, or its refinement by the effect's
+/// "refine": L (0-6; each level splits every triangle into four). Results map back to the
+/// medium: its points keep their numbers, a cell's gradient is the area-weighted mean.
+struct Solve_mesh {
+  const Mesh& medium;
+  int levels = 0;
+  Refined_mesh refined;  ///< empty at level 0
+  const Mesh& mesh() const { return levels ? refined.mesh : medium; }
+  std::vector<double> per_solve_cell(const std::vector<double>& per_medium_cell) const;
+  std::vector<Vec2> per_medium_cell(const std::vector<Vec2>& per_solve_cell) const;
+};
+/// Reads "refine" from an effect's fields (default 0).
+int parse_refine(const Obj& o);
+/// Refines m by `levels`; `field` names the effect for the error when the refined mesh
+/// would exceed 2e7 triangles.
+Solve_mesh make_solve_mesh(const Mesh& m, int levels, const std::string& field);
 
 /// SVG colour map of per-cell values over the mesh, with a colour bar and a title.
 std::string cell_map_svg(const Mesh& m, const std::vector<double>& value, const std::string& title);

@@ -11,6 +11,9 @@
 #include "afpack/core/error.h"
 #include "afpack/effects/effect.h"
 #include "afpack/effects/vem.h"
+#include "afpack/mesh/refine.h"
+
+#include <map>
 
 using namespace afpack;
 using namespace afpack::test;
@@ -91,9 +94,9 @@ TEST(Vem, ConvergesAtTheExpectedRates) {
   EXPECT_NEAR(slope(h1), 1.0, 0.3);
 }
 
-nlohmann::json keff(const Mesh& m, const Domain& d, const std::string& direction, double kp, double kv) {
+nlohmann::json keff(const Mesh& m, const Domain& d, const std::string& direction, double kp, double kv, int refine = 0) {
   const nlohmann::json spec = {{"type", "effective_conductivity"}, {"direction", direction},
-                               {"conductivity", {{"particle", kp}, {"void", kv}}}};
+                               {"conductivity", {{"particle", kp}, {"void", kv}}}, {"refine", refine}};
   const auto e = parse_effect(spec, "effects[0]", "test.json", {});
   const Effect_context ctx{d, m, nullptr, nullptr};
   return nlohmann::json::parse(e->run(ctx, [](const std::string&) { return false; }).report_json);
@@ -110,31 +113,80 @@ TEST(Vem, LaminateMatchesTheWienerMeans) {
   const Mesh m = build_mesh(d, ps);
   ASSERT_EQ(m.voids, 2u);
   const double kp = 1, kv = 0.1;
-  EXPECT_NEAR(keff(m, d, "x", kp, kv)["k_eff"].get<double>(), 1 / (0.5 / kp + 0.5 / kv), 1e-10);
-  EXPECT_NEAR(keff(m, d, "y", kp, kv)["k_eff"].get<double>(), 0.5 * kp + 0.5 * kv, 1e-10);
+  for (int refine : {0, 2}) {
+    EXPECT_NEAR(keff(m, d, "x", kp, kv, refine)["k_eff"].get<double>(), 1 / (0.5 / kp + 0.5 / kv), 1e-10);
+    EXPECT_NEAR(keff(m, d, "y", kp, kv, refine)["k_eff"].get<double>(), 0.5 * kp + 0.5 * kv, 1e-10);
+  }
 }
 
-// Packings: k_eff between the Hashin-Shtrikman bounds, both directions, with the grains
-// the better conductor (Torres's set-up: rock or soil grains, pore fluid). With the voids
-// the better conductor k_eff exceeds the upper bound by 2-8 % (printed, not asserted):
-// void cells on either side of a contact share its vertex, and a nodal method lets them
-// exchange flux there, so the isolated voids act as connected (README, "What falls
-// short"; the excess does not fall with the particle size, so it is not the walls).
+// Packings: k_eff between the Hashin-Shtrikman bounds, both directions. With the grains
+// the better conductor (Torres's set-up: rock or soil grains, pore fluid) on the medium
+// itself. With the voids the better conductor the medium alone exceeds the upper bound by
+// 2-13 %: the void cells on either side of a contact share its vertex, and one nodal
+// element per cell lets them exchange flux there as if connected. A conforming method
+// only errs upwards, and the error shrinks with the elements: two levels of refinement
+// ("refine": 2) bring it within the bounds, and each nested level lowers k_eff.
 TEST(Vem, PackingsLieWithinHashinShtrikman) {
   for (std::uint64_t seed : {1, 2, 3}) {
     const Scene sc = unit_square(0.03, seed, 4 + static_cast<int>(seed));
     const Mesh m = build_mesh(sc.domain, packed(sc));
     for (const char* dir : {"x", "y"})
-      for (auto kk : {std::pair<double, double>{1, 0.1}, {1, 0.01}, {10, 1}, {1, 2}, {1, 5}}) {
-        const bool asserted = kk.first >= kk.second;
-        const nlohmann::json r = keff(m, sc.domain, dir, kk.first, kk.second);
+      for (auto kk : {std::pair<double, double>{1, 0.1}, {1, 0.01}, {10, 1}, {1, 5}, {0.1, 1}}) {
+        const bool voids_conduct = kk.second > kk.first;
+        const int refine = voids_conduct ? 2 : 0;
+        const nlohmann::json r = keff(m, sc.domain, dir, kk.first, kk.second, refine);
         const double k = r["k_eff"], lo = r["hashin_shtrikman"]["lower"], hi = r["hashin_shtrikman"]["upper"];
-        std::printf("seed %d %s kp %g kv %g: %.4f in [%.4f, %.4f] phi_p %.3f\n", (int)seed, dir, kk.first, kk.second, k, lo, hi, r["fractions"]["particle"].get<double>());
-        if (!asserted) continue;
+        std::printf("seed %d %s kp %g kv %g refine %d: %.4f in [%.4f, %.4f] phi_p %.3f\n", (int)seed, dir, kk.first,
+                    kk.second, refine, k, lo, hi, r["fractions"]["particle"].get<double>());
         EXPECT_GE(k, lo) << "seed " << seed << " " << dir;
         EXPECT_LE(k, hi) << "seed " << seed << " " << dir;
         EXPECT_TRUE(r["within_hashin_shtrikman"].get<bool>());
+        if (voids_conduct) {  // nested P1 spaces: refining never raises the energy
+          const double k1 = keff(m, sc.domain, dir, kk.first, kk.second, 1)["k_eff"];
+          EXPECT_LE(k, k1 * (1 + 1e-12)) << "seed " << seed << " " << dir;
+        }
       }
+  }
+}
+
+// The refined medium tiles every cell with its triangles, keeps the medium's points first,
+// is conforming (each interior edge in two triangles, each boundary edge in one), and a
+// linear solution and the laminate's Wiener means stay exact on it.
+TEST(Vem, RefinedMediumIsAConformingTilingAndStaysExact) {
+  const Scene sc = unit_square(0.05, 2, 5);
+  const Mesh m = build_mesh(sc.domain, packed(sc));
+  for (int L : {0, 1, 2}) {
+    const Refined_mesh rm = refine_mesh(m, L);
+    const Mesh& t = rm.mesh;
+    ASSERT_EQ(static_cast<double>(t.cells()), refined_triangles(m, L));
+    for (std::size_t i = 0; i < m.points.size(); ++i) ASSERT_EQ(t.points[i].x, m.points[i].x);
+    std::vector<double> a(m.cells(), 0);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (std::size_t c = 0; c < t.cells(); ++c) {
+      ASSERT_EQ(t.cell_size(c), 3u);
+      ASSERT_GT(t.area[c], 0);
+      EXPECT_EQ(t.kind[c], m.kind[rm.parent[c]]);
+      a[rm.parent[c]] += t.area[c];
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t u = t.cell(c)[i], v = t.cell(c)[(i + 1) % 3];
+        ++uses[{std::min(u, v), std::max(u, v)}];
+      }
+    }
+    for (std::size_t c = 0; c < m.cells(); ++c) EXPECT_NEAR(a[c], m.area[c], 1e-12 * m.area[c] + 1e-18);
+    std::size_t boundary_edges = 0;
+    for (const auto& e : uses) {
+      ASSERT_LE(e.second, 2);
+      boundary_edges += e.second == 1;
+    }
+    EXPECT_EQ(boundary_edges, t.boundary_verts.size());  // every ring edge, and only those
+    EXPECT_EQ(t.boundary_verts.size(), m.boundary_verts.size() << L);
+    // Euler: V - E + F = 1 + holes for the triangles (F without the outer face).
+    EXPECT_EQ(static_cast<long>(t.points.size()) - static_cast<long>(uses.size()) + static_cast<long>(t.cells()), 1);
+    const auto lin = [](double x, double y) { return 0.3 + 2 * x - 0.7 * y; };
+    const Vem_solution s = solve_vem(t, dirichlet_all(t, 2.5, lin));
+    double err = 0;
+    for (std::size_t i = 0; i < t.points.size(); ++i) err = std::max(err, std::fabs(s.u[i] - lin(t.points[i].x, t.points[i].y)));
+    EXPECT_LT(err, 1e-10) << "refine " << L;
   }
 }
 
@@ -160,6 +212,9 @@ TEST(Vem, BadEffectFieldsNameTheField) {
             std::string::npos);
   EXPECT_NE(msg({{"type", "effective_conductivity"}, {"direction", "z"}}).find("effects[0].direction: must be"), std::string::npos);
   EXPECT_NE(msg({{"type", "diffusion"}}).find("effects[0].boundary: missing required field"), std::string::npos);
+  EXPECT_NE(msg({{"type", "effective_conductivity"}, {"refine", 7}}).find("effects[0].refine:"), std::string::npos);
+  EXPECT_NE(msg({{"type", "effective_conductivity"}, {"refine", 1.5}}).find("effects[0].refine: must be an integer"),
+            std::string::npos);
 }
 
 }  // namespace
