@@ -190,6 +190,35 @@ TEST(Vem, RefinedMediumIsAConformingTilingAndStaysExact) {
   }
 }
 
+// Holed, concave and touching-hole domains: the flood fill keeps holes and the outside
+// out, every cell is tiled, and the refined boundary rings are exactly the edges used once.
+TEST(Vem, RefinementOfHoledDomainsTilesEveryCell) {
+  for (const char* name : {"paper/ib_circle", "paper/ib_horseshoe", "hard/holes_touching", "hard/hole_touching_outer",
+                           "hard/slit", "hard/collinear_vertices"}) {
+    Scene sc = load_scene(std::string(AFPACK_SOURCE_DIR) + "/data/" + name + ".json");
+    sc.params.max_particles = std::min(sc.params.max_particles, 400L);
+    const Mesh m = build_mesh(sc.domain, packed(sc));
+    const Refined_mesh rm = refine_mesh(m, 1);
+    std::vector<double> a(m.cells(), 0);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+    for (std::size_t c = 0; c < rm.mesh.cells(); ++c) {
+      ASSERT_GT(rm.mesh.area[c], 0) << name;
+      a[rm.parent[c]] += rm.mesh.area[c];
+      for (int i = 0; i < 3; ++i) {
+        const std::uint32_t u = rm.mesh.cell(c)[i], v = rm.mesh.cell(c)[(i + 1) % 3];
+        ++uses[{std::min(u, v), std::max(u, v)}];
+      }
+    }
+    double total = 0, cells = 0;
+    for (std::size_t c = 0; c < m.cells(); ++c) total += a[c], cells += m.area[c];
+    EXPECT_NEAR(total, cells, 1e-9 * cells) << name;
+    for (std::size_t c = 0; c < m.cells(); ++c) ASSERT_NEAR(a[c], m.area[c], 1e-9 * m.area[c] + 1e-15) << name << " cell " << c;
+    std::size_t once = 0;
+    for (const auto& e : uses) once += e.second == 1;
+    EXPECT_EQ(once, rm.mesh.boundary_verts.size()) << name;
+  }
+}
+
 TEST(Vem, BadEffectFieldsNameTheField) {
   auto msg = [](const nlohmann::json& j) {
     try {
