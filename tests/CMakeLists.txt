@@ -41,24 +41,28 @@ afpack_test(test_stats stats/test_packing_stats.cpp)
 set_tests_properties(cli.contract PROPERTIES LABELS slow)
 
 # Fuzz targets (tests/fuzz): every build replays the seed corpus and the regression
-# inputs through a plain main(); the clang build (AFPACK_FUZZ) also fuzzes each target
-# for AFPACK_FUZZ_SECONDS (label fuzz).
+# inputs (through a plain main(), or in the clang build (AFPACK_FUZZ) through the fuzzer
+# with -runs=0), and the clang build also fuzzes each target for AFPACK_FUZZ_SECONDS
+# (label fuzz).
 set(AFPACK_FUZZ_SECONDS 60 CACHE STRING "Seconds per fuzz target in ctest")
 foreach(t scene wkt verify geometry)
   set(inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${t})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${t})
     list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${t})
   endif()
-  add_executable(replay_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
-  target_link_libraries(replay_${t} PRIVATE afpack_core afpack_testlib)
-  target_compile_options(replay_${t} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
-  add_test(NAME fuzz_corpus.${t} COMMAND replay_${t} ${inputs})
   if(AFPACK_FUZZ)
+    # The fuzzer itself replays the inputs (-runs=0: each input once, then exit).
     add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE afpack_core afpack_testlib)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz_corpus.${t} COMMAND fuzz_${t} -runs=0 ${inputs})
     add_test(NAME fuzz.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:fuzz_${t}>
              ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${t} ${AFPACK_FUZZ_SECONDS})
     set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz TIMEOUT 900)
+  else()
+    add_executable(replay_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
+    target_link_libraries(replay_${t} PRIVATE afpack_core afpack_testlib)
+    target_compile_options(replay_${t} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
+    add_test(NAME fuzz_corpus.${t} COMMAND replay_${t} ${inputs})
   endif()
 endforeach()

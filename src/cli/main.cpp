@@ -103,32 +103,38 @@ long parse_long(const std::string& s, const std::string& what, long lo, long hi)
   return v;
 }
 
-// Packs, builds the particles' and the domain's WKT, and runs the exact verifier. The
-// WKT holds the shortest decimal that reads back to each double (format_double), so the
-// in-memory doubles are exactly the files' values (tests/packing/test_verify.cpp checks
-// that on a large packing): the verifier checks those, on a second thread while the text
-// is built, and the figures still describe what was written.
+// Packs, writes particles.wkt and runs the exact verifier. The WKT holds the shortest
+// decimal that reads back to each double (format_double), so the in-memory doubles are
+// exactly the file's values (tests/packing/test_verify.cpp checks that on a large
+// packing): the verifier checks those, on a second thread while the file is streamed,
+// and the figures still describe what was written.
 struct Run {
   Packing packing;
-  std::string wkt, domain_wkt;
+  std::string domain_wkt;
   Verify_report verify;
 };
-Run pack_and_certify(const Scene& sc) {
+// With `stage`, particles.wkt is streamed into it (if `write_wkt`) while the verifier runs
+// on the second core.
+Run pack_and_certify(const Scene& sc, Staged_output* stage = nullptr, bool write_wkt = false) {
   Run r;
   r.packing = pack(sc.domain, sc.params);
   const Particle_set& ps = r.packing.particles;
-  std::vector<Ring> rings(ps.count());
-  for (std::size_t i = 0; i < ps.count(); ++i) rings[i].assign(ps.poly(i).p, ps.poly(i).p + ps.poly(i).n);
   std::exception_ptr failed;
   std::thread verifier([&] {
     try {
-      r.verify = verify_packing(sc.domain, rings);
+      r.verify = verify_packing(sc.domain, ps.verts, ps.first);
     } catch (...) {
       failed = std::current_exception();
     }
   });
-  r.wkt = particles_wkt(ps);
-  r.domain_wkt = to_wkt(sc.domain) + "\n";
+  try {
+    if (stage && write_wkt && ps.count() > 0)
+      stage->add_streamed("particles.wkt", [&](Text_sink& s) { write_particles_wkt(ps, s); });
+    r.domain_wkt = to_wkt(sc.domain) + "\n";
+  } catch (...) {
+    verifier.join();
+    throw;
+  }
   verifier.join();
   if (failed) std::rethrow_exception(failed);
   return r;
@@ -361,7 +367,7 @@ int cmd_pack(int argc, char** argv) {
                    t * (1 - f) / std::max(f, 1e-9));
       std::fflush(stderr);
     };
-  const Run run = pack_and_certify(sc);
+  const Run run = pack_and_certify(sc, &stage, sc.wants("particles.wkt"));
   if (progress) std::fprintf(stderr, "\r\033[K");
   const Packing& pk = run.packing;
   const Verify_report& vr = run.verify;
@@ -375,7 +381,6 @@ int cmd_pack(int argc, char** argv) {
                   smallest_circumradius(sc.params.particles));
     throw Input_error(msg);
   }
-  const std::string& wkt = run.wkt;
   const std::string& dom_wkt = run.domain_wkt;
   const Boundary_gap bg = boundary_gap(sc.domain, pk.particles);
 
@@ -453,7 +458,6 @@ int cmd_pack(int argc, char** argv) {
   r["stages"].push_back({{"name", "pack"}, {"time_s", st.time_s}});
   r["stages"].push_back({{"name", "verify"}, {"time_s", vr.time_s}});
 
-  if (sc.wants("particles.wkt")) stage.add("particles.wkt", wkt);
   if (sc.wants("domain.wkt")) stage.add("domain.wkt", dom_wkt);
   std::vector<int> coordination;
   if (sc.wants_mesh()) {
@@ -481,7 +485,9 @@ int cmd_pack(int argc, char** argv) {
     stage.add("BODIES.DAT", lmgc90_bodies(pl, std::vector<int>(pk.particles.shape.begin(), pk.particles.shape.end())));
   }
   if (sc.wants("particles.csv"))
-    stage.add("particles.csv", particles_csv(pk.particles, names, sc.wants_mesh() ? &coordination : nullptr));
+    stage.add_streamed("particles.csv", [&](Text_sink& s) {
+      write_particles_csv(pk.particles, names, sc.wants_mesh() ? &coordination : nullptr, s);
+    });
   const std::string report = r.dump(2) + "\n";
   stage.add("report.json", report);
   stage.commit();

@@ -78,32 +78,72 @@ struct Block_signals {
 
 namespace fs = std::filesystem;
 
-void write_file_atomic(const std::string& path, const std::string& content, const std::string& shown) {
+namespace {
+
+// Writes through a buffer to an open descriptor; a failed write runs `fail`.
+class Fd_sink : public Text_sink {
+ public:
+  Fd_sink(int fd, const std::function<void(int)>& fail) : m_fd(fd), m_fail(fail) { m_buf.reserve(k_size); }
+  void write(const char* p, std::size_t n) override {
+    if (m_buf.size() + n > k_size) flush();
+    if (n > k_size) return put(p, n);
+    m_buf.append(p, n);
+  }
+  void flush() {
+    put(m_buf.data(), m_buf.size());
+    m_buf.clear();
+  }
+
+ private:
+  static constexpr std::size_t k_size = 1 << 22;
+  void put(const char* p, std::size_t left) {
+    while (left > 0) {
+      const ssize_t w = ::write(m_fd, p, left);
+      if (w < 0 && errno == EINTR) continue;
+      if (w <= 0) m_fail(w < 0 ? errno : EIO);
+      p += w, left -= static_cast<std::size_t>(w);
+    }
+  }
+  int m_fd;
+  const std::function<void(int)>& m_fail;
+  std::string m_buf;
+};
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const Text_producer& produce, const std::string& shown) {
   // POSIX calls so that a failure names the OS error (a file size limit, a full disk, a
   // read-only target); the temporary file is removed and the target left as it was.
   const std::string& name = shown.empty() ? path : shown;
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   if (!shown.empty()) register_staged(path, tmp);
+  int fd = -1;
   auto fail = [&](const char* what, int err) {
+    if (fd >= 0) ::close(fd);
+    fd = -1;
     ::unlink(tmp.c_str());
     throw Input_error(name + ": " + what + " (" + std::strerror(err) + ")");
   };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot write file", errno);
-  const char* p = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      ::close(fd);
-      fail("write failed", err);
-    }
-    p += n, left -= static_cast<std::size_t>(n);
+  const std::function<void(int)> write_failed = [&](int err) { fail("write failed", err); };
+  try {
+    Fd_sink sink(fd, write_failed);
+    produce(sink);
+    sink.flush();
+  } catch (...) {  // a write or the producer failed: no half-written file stays behind
+    if (fd >= 0) ::close(fd);
+    ::unlink(tmp.c_str());
+    throw;
   }
-  if (::close(fd) != 0) fail("write failed", errno);
+  const int c = ::close(fd);
+  fd = -1;
+  if (c != 0) fail("write failed", errno);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot rename the temporary file into place", errno);
+}
+
+void write_file_atomic(const std::string& path, const std::string& content, const std::string& shown) {
+  write_file_atomic(path, [&](Text_sink& s) { s.write(content); }, shown);
 }
 
 Staged_output::Staged_output(std::string dir) : m_dir(std::move(dir)) {
@@ -126,7 +166,11 @@ Staged_output::~Staged_output() {
 }
 
 void Staged_output::add(const std::string& name, const std::string& content) {
-  write_file_atomic(m_stage + "/" + name, content, m_dir + "/" + name);
+  add_streamed(name, [&](Text_sink& s) { s.write(content); });
+}
+
+void Staged_output::add_streamed(const std::string& name, const Text_producer& produce) {
+  write_file_atomic(m_stage + "/" + name, produce, m_dir + "/" + name);
   m_names.push_back(name);
 }
 
@@ -148,28 +192,44 @@ void Staged_output::commit() {
   if (had) fs::remove_all(old, ec);
 }
 
-std::string particles_wkt(const Particle_set& ps) {
-  std::string s;
-  s.reserve(ps.verts.size() * 44 + ps.count() * 16);
+void write_particles_wkt(const Particle_set& ps, Text_sink& out) {
   Ring r;
+  std::string line;
   for (std::size_t i = 0; i < ps.count(); ++i) {
     const Poly_view v = ps.poly(i);
     r.assign(v.p, v.p + v.n);
-    s += to_wkt(r);
-    s += '\n';
+    line = to_wkt(r);
+    line += '\n';
+    out.write(line);
   }
+}
+
+std::string particles_wkt(const Particle_set& ps) {
+  std::string s;
+  s.reserve(ps.verts.size() * 44 + ps.count() * 16);
+  String_sink sink(s);
+  write_particles_wkt(ps, sink);
   return s;
 }
 
-std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& names, const std::vector<int>* coordination) {
-  std::string s = "id,shape,cx,cy,size,angle,vertices,boundary_fitted,principal_angle,coordination\n";
+void write_particles_csv(const Particle_set& ps, const std::vector<std::string>& names, const std::vector<int>* coordination,
+                         Text_sink& out) {
+  out.write("id,shape,cx,cy,size,angle,vertices,boundary_fitted,principal_angle,coordination\n");
+  std::string s;
   for (std::size_t i = 0; i < ps.count(); ++i) {
     const double pa = principal_angle_deg(ps.poly(i));
-    s += std::to_string(i + 1) + ',' + names[ps.shape[i]] + ',' + format_double(ps.center[i].x) + ',' +
-         format_double(ps.center[i].y) + ',' + format_double(ps.size[i]) + ',' + format_double(ps.angle_deg[i]) + ',' +
-         std::to_string(ps.poly(i).n) + ',' + (ps.fitted[i] ? "1" : "0") + ',' + (pa < 0 ? std::string("-1") : format_double(pa)) +
-         ',' + std::to_string(coordination && i < coordination->size() ? (*coordination)[i] : -1) + '\n';
+    s = std::to_string(i + 1) + ',' + names[ps.shape[i]] + ',' + format_double(ps.center[i].x) + ',' +
+        format_double(ps.center[i].y) + ',' + format_double(ps.size[i]) + ',' + format_double(ps.angle_deg[i]) + ',' +
+        std::to_string(ps.poly(i).n) + ',' + (ps.fitted[i] ? "1" : "0") + ',' + (pa < 0 ? std::string("-1") : format_double(pa)) +
+        ',' + std::to_string(coordination && i < coordination->size() ? (*coordination)[i] : -1) + '\n';
+    out.write(s);
   }
+}
+
+std::string particles_csv(const Particle_set& ps, const std::vector<std::string>& names, const std::vector<int>* coordination) {
+  std::string s;
+  String_sink sink(s);
+  write_particles_csv(ps, names, coordination, sink);
   return s;
 }
 

@@ -110,23 +110,40 @@ std::string Verify_report::led_json() const {
 }
 
 Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& particles) {
+  std::vector<Vec2> verts;
+  std::vector<std::uint32_t> first{0};
+  for (const Ring& p : particles) {
+    verts.insert(verts.end(), p.begin(), p.end());
+    first.push_back(static_cast<std::uint32_t>(verts.size()));
+  }
+  return verify_packing(domain, std::move(verts), first);
+}
+
+Verify_report verify_packing(const Domain& domain, std::vector<Vec2> verts_in, const std::vector<std::uint32_t>& first_in) {
   const auto t0 = std::chrono::steady_clock::now();
   Verify_report r;
-  r.particles = static_cast<long>(particles.size());
+  const std::size_t n = first_in.empty() ? 0 : first_in.size() - 1;
+  r.particles = static_cast<long>(n);
   auto note = [&](const std::string& s) {
     if (r.violations.size() < 10) r.violations.push_back(s);
   };
-  std::vector<Ring> ps = particles;
-  std::vector<char> ok(ps.size(), 1);
-  std::vector<Vec2> centre(ps.size());
-  std::vector<double> rad(ps.size(), 0);
+  // Flat storage (one allocation, not one per particle); clockwise rings are reversed in place.
+  std::vector<Vec2>& flat = verts_in;
+  const std::vector<std::uint32_t>& off = first_in;
+  struct Flat {
+    const std::vector<Vec2>& v;
+    const std::vector<std::uint32_t>& f;
+    Poly_view operator[](std::size_t i) const { return {v.data() + f[i], static_cast<int>(f[i + 1] - f[i])}; }
+  } const ps{flat, off};
+  std::vector<char> ok(n, 1);
+  std::vector<Vec2> centre(n);
+  std::vector<double> rad(n, 0);
   double rmax = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    Ring& p = ps[i];
-    Poly_view v{p.data(), (int)p.size()};
+  for (std::size_t i = 0; i < n; ++i) {
+    Poly_view v = ps[i];
     if (!is_strictly_convex_ccw(v)) {
-      std::reverse(p.begin(), p.end());
-      v = {p.data(), (int)p.size()};
+      std::reverse(flat.begin() + off[i], flat.begin() + off[i + 1]);
+      v = ps[i];
     }
     if (!is_strictly_convex_ccw(v)) {
       ++r.nonconvex;
@@ -135,9 +152,9 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
       continue;
     }
     Vec2 m{0, 0};
-    for (Vec2 q : p) m = m + q;
-    centre[i] = (1.0 / p.size()) * m;
-    for (Vec2 q : p) rad[i] = std::max(rad[i], norm(q - centre[i]));
+    for (int k = 0; k < v.n; ++k) m = m + v[k];
+    centre[i] = (1.0 / v.n) * m;
+    for (int k = 0; k < v.n; ++k) rad[i] = std::max(rad[i], norm(v[k] - centre[i]));
     rad[i] *= 1 + 1e-12;
     rmax = std::max(rmax, rad[i]);
   }
@@ -148,9 +165,9 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
   const Domain_locator loc(domain, rmax > 0 ? 2 * rmax : 1e-3 * norm(hi - lo));
   const auto& segs = loc.segments();
   const Segment_grid& sg = loc.grid();
-  for (std::size_t i = 0; i < ps.size(); ++i) {
+  for (std::size_t i = 0; i < n; ++i) {
     if (!ok[i]) continue;
-    const Poly_view v{ps[i].data(), (int)ps[i].size()};
+    const Poly_view v = ps[i];
     bool out = false;
     sg.query(centre[i], rad[i], [&](int s) {
       if (out) return;
@@ -166,15 +183,15 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
   }
   // Pairs through a grid of centres; each pair is tested once (j < i).
   Particle_grid g;
-  g.init(lo, hi, std::max(2 * rmax, 1e-300), std::max<std::int64_t>(1 << 16, 4 * (std::int64_t)ps.size()));
-  for (std::size_t i = 0; i < ps.size(); ++i) {
+  g.init(lo, hi, std::max(2 * rmax, 1e-300), std::max<std::int64_t>(1 << 16, 4 * (std::int64_t)n));
+  for (std::size_t i = 0; i < n; ++i) {
     if (!ok[i]) continue;
-    const Poly_view v{ps[i].data(), (int)ps[i].size()};
+    const Poly_view v = ps[i];
     g.query(centre[i], rad[i] + rmax, [&](int j) {
       const double rr = rad[i] + rad[j];
       if (norm2(centre[j] - centre[i]) > rr * rr) return;
-      const Contact_state st = polygon_contact<K>(v, Poly_view{ps[j].data(), (int)ps[j].size()});
-      const Poly_view w{ps[j].data(), (int)ps[j].size()};
+      const Poly_view w = ps[j];
+      const Contact_state st = polygon_contact<K>(v, w);
       if (st == Contact_state::overlap) {
         ++r.overlapping_pairs;
         r.max_penetration = std::max(r.max_penetration, penetration_depth(v, w));
@@ -194,15 +211,20 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
   // Largest empty disc, over the convex particles (the others were counted as faults).
   {
     const auto t1 = std::chrono::steady_clock::now();
+    // The particles as they are when all are convex (the usual case); else a copy of the
+    // convex ones.
+    const bool all_ok = std::find(ok.begin(), ok.end(), 0) == ok.end();
     std::vector<Vec2> verts;
     std::vector<std::uint32_t> first{0};
     std::vector<Vec2> cs;
     std::vector<float> rs;
     double rsum = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
+    for (std::size_t i = 0; i < n; ++i) {
       if (!ok[i]) continue;
-      verts.insert(verts.end(), ps[i].begin(), ps[i].end());
-      first.push_back(static_cast<std::uint32_t>(verts.size()));
+      if (!all_ok) {
+        verts.insert(verts.end(), flat.begin() + off[i], flat.begin() + off[i + 1]);
+        first.push_back(static_cast<std::uint32_t>(verts.size()));
+      }
       cs.push_back(centre[i]);
       float rf = static_cast<float>(rad[i]);
       if (static_cast<double>(rf) < rad[i]) rf = std::nextafter(rf, HUGE_VALF);
@@ -211,7 +233,7 @@ Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& part
     }
     r.mean_radius = cs.empty() ? 0 : rsum / static_cast<double>(cs.size());
     Clearance_field field(loc, rmax > 0 ? 2 * rmax : loc.grid().index().side());
-    field.update({verts.data(), first.data(), cs.data(), rs.data(), cs.size()});
+    field.update({all_ok ? flat.data() : verts.data(), all_ok ? off.data() : first.data(), cs.data(), rs.data(), cs.size()});
     // 1e-3 of the mean size: far below what separates "room" from "no room".
     r.led_tolerance = 1e-3 * (r.mean_radius > 0 ? r.mean_radius : norm(hi - lo));
     const Empty_disc e = largest_empty_disc(field, r.led_tolerance);

@@ -2,6 +2,7 @@
 // which are exact): every particle strictly convex, inside the closed domain, and no
 // two particle interiors overlapping.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,8 @@ struct Verify_report {
 /// `domain` must be validated. Particles may be CW or CCW; non-convex ones are counted
 /// and skipped for the other checks.
 Verify_report verify_packing(const Domain& domain, const std::vector<Ring>& particles);
+/// The same on flat storage: particle i is verts[first[i] .. first[i + 1]). One copy of
+/// the vertices, no allocation per particle (the CLI verifies a million this way).
+Verify_report verify_packing(const Domain& domain, std::vector<Vec2> verts, const std::vector<std::uint32_t>& first);
 
 }  // namespace afpack
