@@ -113,9 +113,9 @@ struct Run {
   std::string domain_wkt;
   Verify_report verify;
 };
-// With `stage`, particles.wkt is streamed into it (if `write_wkt`) while the verifier runs
-// on the second core.
-Run pack_and_certify(const Scene& sc, Staged_output* stage = nullptr, bool write_wkt = false) {
+// `while_verifying` writes the outputs that need only the packing, on this thread while
+// the verifier runs on the second core.
+Run pack_and_certify(const Scene& sc, const std::function<void(const Packing&)>& while_verifying = {}) {
   Run r;
   r.packing = pack(sc.domain, sc.params);
   const Particle_set& ps = r.packing.particles;
@@ -128,8 +128,7 @@ Run pack_and_certify(const Scene& sc, Staged_output* stage = nullptr, bool write
     }
   });
   try {
-    if (stage && write_wkt && ps.count() > 0)
-      stage->add_streamed("particles.wkt", [&](Text_sink& s) { write_particles_wkt(ps, s); });
+    if (while_verifying && ps.count() > 0) while_verifying(r.packing);
     r.domain_wkt = to_wkt(sc.domain) + "\n";
   } catch (...) {
     verifier.join();
@@ -367,7 +366,19 @@ int cmd_pack(int argc, char** argv) {
                    t * (1 - f) / std::max(f, 1e-9));
       std::fflush(stderr);
     };
-  const Run run = pack_and_certify(sc, &stage, sc.wants("particles.wkt"));
+  std::vector<std::string> names;
+  for (const auto& s : sc.params.particles.shapes) names.push_back(s.name);
+  // Outputs that need neither the verifier's report nor the mesh are written while the
+  // verifier runs; the rest (colours or columns from contacts) after the mesh stage.
+  const bool svg_needs_mesh = sc.packing_svg.color == "contacts", csv_needs_mesh = sc.wants_mesh();
+  const auto while_verifying = [&](const Packing& pk) {
+    if (sc.wants("particles.wkt"))
+      stage.add_streamed("particles.wkt", [&](Text_sink& s) { write_particles_wkt(pk.particles, s); });
+    if (sc.wants("particles.csv") && !csv_needs_mesh)
+      stage.add_streamed("particles.csv", [&](Text_sink& s) { write_particles_csv(pk.particles, names, nullptr, s); });
+    if (sc.wants("packing.svg") && !svg_needs_mesh) stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg));
+  };
+  const Run run = pack_and_certify(sc, while_verifying);
   if (progress) std::fprintf(stderr, "\r\033[K");
   const Packing& pk = run.packing;
   const Verify_report& vr = run.verify;
@@ -385,8 +396,6 @@ int cmd_pack(int argc, char** argv) {
   const Boundary_gap bg = boundary_gap(sc.domain, pk.particles);
 
   const double parea = density(sc, pk.particles) * sc.domain.area();
-  std::vector<std::string> names;
-  for (const auto& s : sc.params.particles.shapes) names.push_back(s.name);
 
   nlohmann::ordered_json r;
   r["scene"] = sc.path;
@@ -476,18 +485,16 @@ int cmd_pack(int argc, char** argv) {
     q.sizes = &pk.particles.size;
     r["mesh"] = mesh_stage(q, stage, r);
   }
-  if (sc.wants("packing.svg"))
-    stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg, sc.wants_mesh() ? &coordination : nullptr));
+  if (sc.wants("packing.svg") && svg_needs_mesh)
+    stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg, &coordination));
   if (sc.wants("BODIES.DAT")) {
     Polygon_list pl;
     pl.verts = pk.particles.verts;
     pl.first = pk.particles.first;
     stage.add("BODIES.DAT", lmgc90_bodies(pl, std::vector<int>(pk.particles.shape.begin(), pk.particles.shape.end())));
   }
-  if (sc.wants("particles.csv"))
-    stage.add_streamed("particles.csv", [&](Text_sink& s) {
-      write_particles_csv(pk.particles, names, sc.wants_mesh() ? &coordination : nullptr, s);
-    });
+  if (sc.wants("particles.csv") && csv_needs_mesh)
+    stage.add_streamed("particles.csv", [&](Text_sink& s) { write_particles_csv(pk.particles, names, &coordination, s); });
   const std::string report = r.dump(2) + "\n";
   stage.add("report.json", report);
   stage.commit();
