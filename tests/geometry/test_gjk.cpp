@@ -21,13 +21,14 @@ TEST(Gjk, KnownAnswers) {
   EXPECT_NEAR(g.distance, std::sqrt(2.0) * 1.5, 1e-15);  // from (1,1) to the edge x+y=5
 }
 
-// Under AddressSanitizer the exact oracle runs about 100x slower: a tenth of the sample
-// (the full million is tools/gjk_crosscheck).
+// Under AddressSanitizer, with CGAL's assertions on, the exact oracle runs about 1000x
+// slower (250 pairs took 270 s, most of the sanitized CI run): 60 pairs per family there,
+// enough to run every path under the sanitizers (the full million is tools/gjk_crosscheck).
 #if defined(__SANITIZE_ADDRESS__)
-constexpr int kSample = 250;
+constexpr int kSample = 60;
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-constexpr int kSample = 250;
+constexpr int kSample = 60;
 #else
 constexpr int kSample = 2500;
 #endif
