@@ -376,6 +376,10 @@ int cmd_pack(int argc, char** argv) {
       stage.add_streamed("particles.wkt", [&](Text_sink& s) { write_particles_wkt(pk.particles, s); });
     if (sc.wants("particles.csv") && !csv_needs_mesh)
       stage.add_streamed("particles.csv", [&](Text_sink& s) { write_particles_csv(pk.particles, names, nullptr, s); });
+    if (sc.wants("BODIES.DAT"))
+      stage.add_streamed("BODIES.DAT", [&](Text_sink& s) {
+        write_lmgc90_bodies(pk.particles.verts, pk.particles.first, pk.particles.shape, s);
+      });
     if (sc.wants("packing.svg") && !svg_needs_mesh) stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg));
   };
   const Run run = pack_and_certify(sc, while_verifying);
@@ -487,12 +491,6 @@ int cmd_pack(int argc, char** argv) {
   }
   if (sc.wants("packing.svg") && svg_needs_mesh)
     stage.add("packing.svg", packing_svg(sc.domain, pk.particles, sc.packing_svg, &coordination));
-  if (sc.wants("BODIES.DAT")) {
-    Polygon_list pl;
-    pl.verts = pk.particles.verts;
-    pl.first = pk.particles.first;
-    stage.add("BODIES.DAT", lmgc90_bodies(pl, std::vector<int>(pk.particles.shape.begin(), pk.particles.shape.end())));
-  }
   if (sc.wants("particles.csv") && csv_needs_mesh)
     stage.add_streamed("particles.csv", [&](Text_sink& s) { write_particles_csv(pk.particles, names, &coordination, s); });
   const std::string report = r.dump(2) + "\n";

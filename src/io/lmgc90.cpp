@@ -66,16 +66,20 @@ std::string lmgc90_real(double v) {
   return pad14(best);
 }
 
-std::string lmgc90_bodies(const Polygon_list& ps, const std::vector<int>& shape) {
-  std::string s =
+template <class Shape>
+void write_lmgc90_bodies(const std::vector<Vec2>& verts, const std::vector<std::uint32_t>& first, const Shape& shape,
+                         Text_sink& out) {
+  out.write(
       "! File BODIES, written by afpack: one RBDY2 per particle, one POLYG contactor each.\n"
       "! The node (coo1, coo2) is the area centroid; POLYG vertices are relative to it, counter-clockwise.\n"
       "! avrd = sqrt(area/pi); gyrd = the gyration radius about the centroid.\n"
-      "!-----------------------------------------------------------------------\n";
+      "!-----------------------------------------------------------------------\n");
   char b[160];
   std::vector<Vec2> r;
-  for (std::size_t k = 0; k < ps.count(); ++k) {
-    const Poly_view q = ps.poly(k);
+  std::string s;
+  const std::size_t count = first.empty() ? 0 : first.size() - 1;
+  for (std::size_t k = 0; k < count; ++k) {
+    const Poly_view q{verts.data() + first[k], static_cast<int>(first[k + 1] - first[k])};
     // Area and centroid about the first vertex (no cancellation far from the origin).
     const Vec2 o = q.p[0];
     double a2 = 0, cx = 0, cy = 0;
@@ -93,8 +97,9 @@ std::string lmgc90_bodies(const Polygon_list& ps, const std::vector<int>& shape)
       j += (u.x * u.x + u.y * u.y + u.x * w.x + u.y * w.y + w.x * w.x + w.y * w.y) * (u.x * w.y - w.x * u.y);
     }
     const double area = a2 / 2, gyrd = std::sqrt(j / (12 * area)), avrd = std::sqrt(area / M_PI);
-    const char* color = k_colors[(k < shape.size() && shape[k] >= 0 ? shape[k] : 0) % 8];
-    s += "$bdyty\n";
+    const long sh = k < shape.size() ? static_cast<long>(shape[k]) : 0;
+    const char* color = k_colors[(sh >= 0 ? sh : 0) % 8];
+    s = "$bdyty\n";
     std::snprintf(b, sizeof b, " RBDY2  %7zu\n", k + 1);
     s += b;
     s += "$blmty\n";
@@ -107,8 +112,19 @@ std::string lmgc90_bodies(const Polygon_list& ps, const std::vector<int>& shape)
     s += b;
     for (const Vec2& v : r) s += "                             coo1=" + lmgc90_real(v.x) + "  coo2=" + lmgc90_real(v.y) + "\n";
     s += "$$$$$$\n      \n";
+    out.write(s);
   }
-  s += "!-----------------------------------------------------------------------\n";
+  out.write("!-----------------------------------------------------------------------\n");
+}
+template void write_lmgc90_bodies(const std::vector<Vec2>&, const std::vector<std::uint32_t>&, const std::vector<int>&,
+                                  Text_sink&);
+template void write_lmgc90_bodies(const std::vector<Vec2>&, const std::vector<std::uint32_t>&,
+                                  const std::vector<std::uint16_t>&, Text_sink&);
+
+std::string lmgc90_bodies(const Polygon_list& ps, const std::vector<int>& shape) {
+  std::string s;
+  String_sink sink(s);
+  write_lmgc90_bodies(ps.verts, ps.first, shape, sink);
   return s;
 }
 

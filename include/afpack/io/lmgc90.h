@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "afpack/core/vec2.h"
+#include "afpack/io/outputs.h"
 #include "afpack/mesh/mesh.h"
 
 namespace afpack {
@@ -19,6 +20,10 @@ namespace afpack {
 /// BODIES.DAT text. `shape[i]` picks the contactor colour of body i (BLUEx, REDxx, GREEN,
 /// ... in turn); the bulk behaviour is PLEXx, the name LMGC90's examples use for rigid plexiglass.
 std::string lmgc90_bodies(const Polygon_list& particles, const std::vector<int>& shape);
+/// The same, streamed: particle i is verts[first[i] .. first[i + 1]), shape[i] its shape.
+template <class Shape>
+void write_lmgc90_bodies(const std::vector<Vec2>& verts, const std::vector<std::uint32_t>& first, const Shape& shape,
+                         Text_sink& out);
 
 /// A real in the 14 columns of a D14.7 field: whichever of the fixed-point form with the
 /// most decimals that fits and LMGC90's 0.dddddddD+ee form reads back closer to v (D14.7
