@@ -321,6 +321,12 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     const auto p = msg.find("syntax error");
     throw Input_error(source + ":" + std::to_string(line) + ":" + std::to_string(col) + ": invalid JSON: " +
                       (p == std::string::npos ? msg : msg.substr(p)));
+  } catch (const json::exception& e) {
+    // Not a syntax error but a value JSON cannot hold, e.g. a number beyond a double
+    // (out_of_range 406, found by fuzz_scene); nlohmann gives no position for it.
+    std::string msg = e.what();
+    const auto p = msg.find("] ");
+    throw Input_error(source + ": invalid JSON: " + (p == std::string::npos ? msg : msg.substr(p + 2)));
   }
   Scene sc;
   sc.path = source;

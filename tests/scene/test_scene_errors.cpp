@@ -36,6 +36,7 @@ TEST(SceneErrors, EachBadSceneNamesItsProblem) {
   const std::string rect = R"j({"type": "rectangle", "width": 10, "height": 10})j";
   const std::vector<Bad> cases = {
       {"invalid json", "{\"domain\": ", "s.json:1:"},
+      {"number beyond a double", scene_with(rect, R"j(, "seed": 888888E888888888)j"), "s.json: invalid JSON: number overflow"},
       {"unknown top field", scene_with(rect, R"j(, "sede": 3)j"), "sede: unknown field"},
       {"unknown nested field", scene_with(rect, "").replace(scene_with(rect, "").find("\"min\""), 5, "\"mni\""), "particles.size.mni: unknown field"},
       {"wrong type", scene_with(rect, R"j(, "seed": "one")j"), "seed: must be an integer"},
