@@ -210,7 +210,7 @@ double Clearance_field::far_eval(Vec2 q, int& nearest) const {
   }
 }
 
-Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
+Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance, long max_evaluations) {
   const double eps = margin(f);
   tolerance = std::max(tolerance, 16 * eps);
   // One search: its best (radius, centre), and the largest bound left unrefined.
@@ -218,7 +218,11 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
     double radius = 0, upper = 0;
     Vec2 centre;
     long evaluations = 0;
+    bool capped = false;
   };
+  // Each thread gets half the budget, shared among its blocks; each block's work is its
+  // own, so where the search stops does not depend on timing.
+  const long budget = max_evaluations < 0 ? -1 : std::max(1L, max_evaluations / 2);
   auto consider = [](Best& b, const Cell& c) {
     if (c.g > b.radius) {
       b.radius = c.g;
@@ -242,13 +246,21 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
   };
   // Best-first within one block, carrying the best found so far: a small queue per
   // block instead of one over the whole domain (cache-friendly at millions of cells).
+  // Past the budget a cell is not refined: its bound (the queue's largest) is recorded,
+  // so the bounds stay certified, only wider than the tolerance.
+  long per_block = -1;  // each block's share of the budget, set once the blocks are known
   auto block = [&](const Cell& c0, Best& b) {
+    const long start = b.evaluations;
     std::priority_queue<Cell> q;
     if (c0.upper() > b.radius + tolerance) q.push(c0);
     else b.upper = std::max(b.upper, c0.upper());
     while (!q.empty()) {
       const Cell top = q.top();
       if (top.upper() <= b.radius + tolerance) break;
+      if (per_block >= 0 && b.evaluations - start >= per_block) {
+        b.capped = true;
+        break;
+      }
       q.pop();
       children(top, b, [&](const Cell& ch) { q.push(ch); });
     }
@@ -267,6 +279,9 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
     level.swap(next);
   }
   // Two threads, odd and even blocks, each in order with its own best: deterministic.
+  // A share of the budget per block, so that a ridge in one block leaves the others
+  // refined (their bounds tight) rather than unvisited.
+  if (budget >= 0) per_block = std::max(64L, 2 * budget / std::max<long>(1, static_cast<long>(level.size())));
   Best other = main;
   other.evaluations = 0;
   {
@@ -281,6 +296,7 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance) {
   r.radius = w.radius;
   r.centre = w.centre;
   r.evaluations = main.evaluations + other.evaluations;
+  r.converged = !main.capped && !other.capped;
   // Every cell was refined or pruned with its bound recorded; pruning used a best <=
   // the final radius, so the largest recorded bound is <= radius + tolerance.
   r.upper = std::max({main.upper, other.upper, r.radius}) + eps;

@@ -100,12 +100,12 @@ std::string Verify_report::led_json() const {
   std::snprintf(buf, sizeof buf,
                 "{\"radius\": %s, \"upper_bound\": %s, \"center\": [%s, %s], \"mean_circumradius\": %s, "
                 "\"relative\": %s, \"relative_upper_bound\": %s, \"tolerance\": %s, \"evaluations\": %ld, "
-                "\"time_s\": %.3f}",
+                "\"converged\": %s, \"time_s\": %.3f}",
                 format_double(led_radius).c_str(), format_double(led_upper).c_str(), format_double(led_centre.x).c_str(),
                 format_double(led_centre.y).c_str(), format_double(mean_radius).c_str(),
                 format_double(mean_radius > 0 ? led_radius / mean_radius : 0).c_str(),
                 format_double(mean_radius > 0 ? led_upper / mean_radius : 0).c_str(), format_double(led_tolerance).c_str(),
-                led_evaluations, led_time_s);
+                led_evaluations, led_converged ? "true" : "false", led_time_s);
   return buf;
 }
 
@@ -236,7 +236,9 @@ Verify_report verify_packing(const Domain& domain, std::vector<Vec2> verts_in, c
     field.update({all_ok ? flat.data() : verts.data(), all_ok ? off.data() : first.data(), cs.data(), rs.data(), cs.size()});
     // 1e-3 of the mean size: far below what separates "room" from "no room".
     r.led_tolerance = 1e-3 * (r.mean_radius > 0 ? r.mean_radius : norm(hi - lo));
-    const Empty_disc e = largest_empty_disc(field, r.led_tolerance);
+    // Bounded work (1e5 + 16 per particle; a normal packing needs 4-10 per particle).
+    const Empty_disc e = largest_empty_disc(field, r.led_tolerance, 100000 + 16 * static_cast<long>(cs.size()));
+    r.led_converged = e.converged;
     r.led_radius = e.radius;
     r.led_upper = e.upper;
     r.led_centre = e.centre;

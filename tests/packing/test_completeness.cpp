@@ -88,6 +88,27 @@ TEST(EmptyDisc, EmptySquareAndCircleHaveTheirInradius) {
   }
 }
 
+// A long strip of free space is a ridge of equal clearance (half the strip's height): a
+// search to the tolerance would refine cells along all of it (3.9 M evaluations for 30
+// particles in a 6000 x 150 box; fuzz_scene's timeout). The verifier's budget stops it with
+// bounds that still hold the true value, 75.
+TEST(EmptyDisc, LongFreeStripStopsAtTheBudgetWithCertifiedBounds) {
+  Scene s = load_scene(std::string(AFPACK_SOURCE_DIR) + "/tests/fuzz/regressions/scene/led_ridge_strip.json");
+  s.params.max_particles = 30;
+  const Packing pk = pack(s.domain, s.params);
+  std::vector<Ring> rings;
+  for (std::size_t i = 0; i < pk.particles.count(); ++i) rings.emplace_back(pk.particles.poly(i).p, pk.particles.poly(i).p + pk.particles.poly(i).n);
+  ASSERT_EQ(rings.size(), 30u);
+  const Verify_report r = verify_packing(s.domain, rings);
+  EXPECT_TRUE(r.certified());
+  EXPECT_FALSE(r.led_converged);
+  EXPECT_LE(r.led_evaluations, 100000 + 16 * 30 + 4096);
+  EXPECT_LE(r.led_radius, 75 + 1e-9);
+  EXPECT_GE(r.led_upper, 75 - 1e-9);
+  EXPECT_GT(r.led_radius, 74);  // the best found early is near the ridge
+  EXPECT_GE(brute_clearance(s.domain, rings, r.led_centre), r.led_radius - 1e-12);
+}
+
 TEST(EmptyDisc, MatchesABruteForceOracle) {
   check_led_against_brute("paper/ib_horseshoe.json", 60);  // a partial packing: big voids
   check_led_against_brute("hard/l_shape.json", 1000000);

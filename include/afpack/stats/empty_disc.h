@@ -69,11 +69,15 @@ struct Empty_disc {
   double upper = 0;   ///< certified upper bound on the largest empty disc
   Vec2 centre;
   long evaluations = 0;
+  bool converged = true;  ///< false: stopped at max_evaluations, upper - radius may exceed the tolerance
 };
 
 /// Largest empty disc to within `tolerance` (absolute): upper - radius <= tolerance
-/// plus the rounding margin.
-Empty_disc largest_empty_disc(const Clearance_field& g, double tolerance);
+/// plus the rounding margin. With max_evaluations >= 0 the search stops near that many
+/// clearance evaluations (a long strip of free space is a ridge of equal clearance that
+/// the tolerance would have it refine along its whole length); [radius, upper] still
+/// holds the true value, `converged` says whether it is within the tolerance.
+Empty_disc largest_empty_disc(const Clearance_field& g, double tolerance, long max_evaluations = -1);
 
 struct Room {
   Vec2 centre;

@@ -22,6 +22,7 @@ struct Verify_report {
   double led_radius = 0, led_upper = 0, led_tolerance = 0, mean_radius = 0;
   Vec2 led_centre;
   long led_evaluations = 0;
+  bool led_converged = true;   ///< false: the search hit its budget; the bounds hold but are wider than led_tolerance
   double led_time_s = 0;
   std::vector<std::string> violations;  ///< the first few, human-readable
   double time_s = 0;
