@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "afpack/core/error.h"
+#include "afpack/core/shape.h"
 
 namespace afpack {
 namespace {
@@ -80,15 +81,7 @@ void write_lmgc90_bodies(const std::vector<Vec2>& verts, const std::vector<std::
   const std::size_t count = first.empty() ? 0 : first.size() - 1;
   for (std::size_t k = 0; k < count; ++k) {
     const Poly_view q{verts.data() + first[k], static_cast<int>(first[k + 1] - first[k])};
-    // Area and centroid about the first vertex (no cancellation far from the origin).
-    const Vec2 o = q.p[0];
-    double a2 = 0, cx = 0, cy = 0;
-    for (int i = 0; i < q.n; ++i) {
-      const Vec2 u = q.p[i] - o, w = q.p[(i + 1) % q.n] - o;
-      const double c = u.x * w.y - w.x * u.y;
-      a2 += c, cx += (u.x + w.x) * c, cy += (u.y + w.y) * c;
-    }
-    const Vec2 g{o.x + cx / (3 * a2), o.y + cy / (3 * a2)};
+    const Vec2 g = polygon_centroid(q);
     r.assign(q.p, q.p + q.n);
     double j = 0;
     for (Vec2& v : r) v = v - g;
@@ -96,7 +89,7 @@ void write_lmgc90_bodies(const std::vector<Vec2>& verts, const std::vector<std::
       const Vec2 u = r[i], w = r[(i + 1) % q.n];
       j += (u.x * u.x + u.y * u.y + u.x * w.x + u.y * w.y + w.x * w.x + w.y * w.y) * (u.x * w.y - w.x * u.y);
     }
-    const double area = a2 / 2, gyrd = std::sqrt(j / (12 * area)), avrd = std::sqrt(area / M_PI);
+    const double area = polygon_area(q), gyrd = std::sqrt(j / (12 * area)), avrd = std::sqrt(area / M_PI);
     const long sh = k < shape.size() ? static_cast<long>(shape[k]) : 0;
     const char* color = k_colors[(sh >= 0 ? sh : 0) % 8];
     s = "$bdyty\n";
