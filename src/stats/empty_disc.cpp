@@ -139,7 +139,11 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
   const double lim0 = m_rmax > 0 ? 2 * m_rmax : m_loc.grid().index().side() / 2;
   double lim = lim0;
   for (;;) {
-    if (lim > 64 * lim0) return far_eval(q, nearest);
+    // Far from every particle (a sparse packing) a box would scan mostly empty cells:
+    // the R-tree's nearest-neighbour search is then cheaper (fuzz_scene: 30 particles in
+    // a 910 x 300 box spent 0.7 ms per evaluation under ASan scanning empty cells).
+    if (lim > 64 * lim0 || m_grid.box_cells(q, lim + m_rmax) > 4.0 * static_cast<double>(m_obs.n) + 64)
+      return far_eval(q, nearest);
     double best = lim;
     bool done = false;
     if (m_obs.n > 0)
@@ -190,7 +194,7 @@ double Clearance_field::far_eval(Vec2 q, int& nearest) const {
   namespace bgi = boost::geometry::index;
   // The k nearest centres; if the k-th could still hold a nearer particle, 4k.
   std::vector<Far_index::Value> near;
-  for (std::size_t k = 32;; k *= 4) {
+  for (std::size_t k = 4;; k *= 4) {
     near.clear();
     far->tree.query(bgi::nearest(Far_index::Point(q.x, q.y), static_cast<unsigned>(std::min(k, m_obs.n))),
                     std::back_inserter(near));

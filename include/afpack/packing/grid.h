@@ -2,6 +2,7 @@
 // boundary segments (cell lists). A query visits every item whose cell meets the
 // query box, so overlap candidates are complete, not a window of the front.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -70,6 +71,11 @@ class Particle_grid {
       }
   }
   bool dense() const { return m_dense; }
+  /// How many cells query(c, r) visits: the box's, or the occupied cells when hashed.
+  double box_cells(Vec2 c, double r) const {
+    const double box = static_cast<double>(ix(c.x + r) - ix(c.x - r) + 1) * static_cast<double>(iy(c.y + r) - iy(c.y - r) + 1);
+    return m_dense ? box : std::min(box, static_cast<double>(m_used));
+  }
 
  private:
   static constexpr std::int64_t empty_key = -1;
