@@ -1,16 +1,33 @@
 // Definitions of the kernel-templated locus; included only by instantiate_*.cpp.
 #pragma once
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/enum.h>
 
 #include "afpack/geometry/locus.h"
 
 namespace afpack::detail {
 
+// Epeck's own approximation kernel (Issue 12: exact mode's interval-first placement).
+// Its arithmetic needs the rounding mode set upwards, which Rounding_for<K> does for the
+// span of a kernel call; double code between calls keeps rounding to nearest, as it does
+// under Epeck (whose lazy constructions protect each call the same way).
+using Interval_kernel = CGAL::Simple_cartesian<CGAL::Interval_nt<false>>;
+template <class K>
+struct Rounding_for {
+  Rounding_for() {}  // other kernels: nothing to set (user-provided: no unused-variable warning)
+};
+template <>
+struct Rounding_for<Interval_kernel> : CGAL::Protect_FPU_rounding<true> {};
+
 // Half-plane index of a direction: 0 for angles in [0, pi), 1 for [pi, 2 pi).
 template <class K>
 int half_turn(const typename K::Vector_2& v) {
+  // Each sign is taken only where Epeck takes it, and converted to a certain value there
+  // (the interval kernel of exact mode's first attempt throws if it cannot decide).
   const CGAL::Sign sy = CGAL::sign(v.y());
-  return (sy == CGAL::POSITIVE || (sy == CGAL::ZERO && CGAL::sign(v.x()) == CGAL::POSITIVE)) ? 0 : 1;
+  if (sy != CGAL::ZERO) return sy == CGAL::POSITIVE ? 0 : 1;
+  return CGAL::Sign(CGAL::sign(v.x())) == CGAL::POSITIVE ? 0 : 1;
 }
 
 // -1 if u's angle in [0, 2 pi) is smaller than v's, +1 if larger, 0 if equal.
@@ -44,6 +61,7 @@ struct Negated_shape {
   std::vector<typename K::Point_2> p;
   int lowest = 0;
   void prepare(Poly_view b) {
+    const Rounding_for<K> rounding;
     p.clear();
     for (int j = 0; j < b.n; ++j) p.emplace_back(-b[j].x, -b[j].y);  // -B: still CCW (rotation by pi)
     lowest = lowest_vertex<K>(p);
@@ -55,6 +73,7 @@ template <class K>
 void merge_locus(Poly_view a, const Negated_shape<K>& nb, std::vector<typename K::Point_2>& out) {
   using P = typename K::Point_2;
   using V = typename K::Vector_2;
+  const Rounding_for<K> rounding;  // no double arithmetic below: one scope for the merge
   thread_local std::vector<P> pa;  // reused capacity: no allocation in the hot path
   pa.clear();
   for (int i = 0; i < a.n; ++i) pa.emplace_back(a[i].x, a[i].y);

@@ -1,5 +1,8 @@
 // Definitions of the kernel-templated placement (Alg. 3); included only by instantiate_*.cpp.
 #pragma once
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Interval_nt.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/enum.h>
 #include <CGAL/intersections.h>
 
@@ -10,6 +13,32 @@
 #include "locus_impl.h"
 
 namespace afpack::detail {
+
+// CGAL::to_double as Epeck's Lazy_exact_nt does it: a point interval, or one within
+// Lazy's relative precision, gives to_double of the interval. Beyond that Epeck would
+// compute the exact value first; the interval attempt gives up instead (the caller
+// then repeats the whole computation with Epeck).
+inline double approx_double(const CGAL::Interval_nt<false>& x) {
+  double r;
+  if (CGAL::fit_in_double(x, r)) return r;
+  if (CGAL::has_smaller_relative_precision(x, CGAL::Lazy_exact_nt<CGAL::Epeck_ft>::get_relative_precision_of_to_double()))
+    return CGAL::to_double(x);
+  throw CGAL::Uncertain_conversion_exception("afpack: interval placement needs the exact value");
+}
+template <class FT>
+double approx_double(const FT& x) {
+  return CGAL::to_double(x);
+}
+template <class P>
+Vec2 approx_vec(const P& p) {
+  return {approx_double(p.x()), approx_double(p.y())};
+}
+
+template <class K>
+bool compare_xy_smaller(const typename K::Point_2& a, const typename K::Point_2& b) {
+  const Rounding_for<K> rounding;
+  return bool(K().compare_xy_2_object()(a, b) == CGAL::SMALLER);
+}
 
 inline Vec2 nearest_on_segment(Vec2 a, Vec2 b, Vec2 p) {
   const Vec2 d = b - a;
@@ -32,9 +61,9 @@ void add_piece(const typename K::Point_2& p, const typename K::Point_2& q, const
   out.push_back(p);
   out.push_back(q);
   if (!side_a) return;
-  const Vec2 a{CGAL::to_double(p.x()), CGAL::to_double(p.y())}, b{CGAL::to_double(q.x()), CGAL::to_double(q.y())};
+  const Vec2 a = approx_vec(p), b = approx_vec(q);
   for (const auto* r : {side_a, side_b}) {
-    const Vec2 x{CGAL::to_double(r->x()), CGAL::to_double(r->y())};
+    const Vec2 x = approx_vec(*r);
     const double l2 = norm2(b - a);
     if (!(l2 > 0)) continue;
     const double u = dot(x - a, b - a) / l2;
@@ -46,8 +75,7 @@ template <class K>
 void near_collinear_overlap(const typename K::Point_2& a0, const typename K::Point_2& a1, const typename K::Point_2& b0,
                             const typename K::Point_2& b1, const typename K::Point_2* side_a,
                             const typename K::Point_2* side_b, std::vector<typename K::Point_2>& out) {
-  const Vec2 p{CGAL::to_double(a0.x()), CGAL::to_double(a0.y())}, q{CGAL::to_double(a1.x()), CGAL::to_double(a1.y())};
-  const Vec2 u{CGAL::to_double(b0.x()), CGAL::to_double(b0.y())}, v{CGAL::to_double(b1.x()), CGAL::to_double(b1.y())};
+  const Vec2 p = approx_vec(a0), q = approx_vec(a1), u = approx_vec(b0), v = approx_vec(b1);
   const Vec2 t = q - p, w = v - u;
   constexpr double rel2 = tol::collinear_rel * tol::collinear_rel;  // squared tests, no roots
   const double lt2 = norm2(t), lw2 = norm2(w), cw = cross(t, w);
@@ -81,7 +109,10 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   auto mark = [&](const std::vector<P>& l, std::vector<char>& left) {
     left.assign(l.size(), 0);
     if (side_a)
-      for (std::size_t i = 0; i < l.size(); ++i) left[i] = orient(*side_a, *side_b, l[i]) == CGAL::LEFT_TURN;
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        const Rounding_for<K> rounding;
+        left[i] = bool(orient(*side_a, *side_b, l[i]) == CGAL::LEFT_TURN);
+      }
   };
   mark(l1, left1);
   mark(l2, left2);
@@ -122,8 +153,12 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
       // Nearly collinear overlapping edges (a lattice whose coordinates were rounded):
       // their overlap's end points are candidates too, as they would be exactly.
       near_collinear_overlap<K>(p0, p1, l2[j], l2[j1], side_a, side_b, out);
-      if (!do_int(s1, s2)) continue;
-      const auto r = inter(s1, s2);
+      decltype(inter(s1, s2)) r;
+      {
+        const Rounding_for<K> rounding;
+        if (!bool(do_int(s1, s2))) continue;
+        r = inter(s1, s2);
+      }
       if (!r) continue;
       if (const P* pt = boost::get<P>(&*r)) out.push_back(*pt);
       else if (const S* sg = boost::get<S>(&*r)) add_piece<K>(sg->source(), sg->target(), side_a, side_b, out);
@@ -135,9 +170,12 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
 
 namespace afpack {
 
-template <class K>
-std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
-                                         Placement_scratch<K>& scratch, const std::function<bool(Vec2)>& admit) {
+namespace detail {
+
+// Alg. 3 in kernel K (see place()); the candidate is returned as a K point.
+template <class K, class Scratch>
+std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, Poly_view shape, Scratch& scratch,
+                                            const std::function<bool(Vec2)>& admit) {
   using P = typename K::Point_2;
   const bool dseg = d.kind == Element::Kind::segment, eseg = e.kind == Element::Kind::segment;
   Vec2 rd = d.ref, re = e.ref;
@@ -152,9 +190,10 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
   detail::boundary_intersections<K>(scratch.locus_d, scratch.locus_e, scratch.candidates, side_rule ? &prd : nullptr,
                                     side_rule ? &pre : nullptr);
   auto orient = K().orientation_2_object();
-  auto inner = [&](const Element& el, const P& c) {
+  auto inner = [&](const Element& el, const P& c) -> bool {
     if (el.kind != Element::Kind::segment) return true;
-    return orient(P(el.poly[0].x, el.poly[0].y), P(el.poly[1].x, el.poly[1].y), c) == CGAL::LEFT_TURN;
+    const Rounding_for<K> rounding;
+    return bool(orient(P(el.poly[0].x, el.poly[0].y), P(el.poly[1].x, el.poly[1].y), c) == CGAL::LEFT_TURN);
   };
 
   const Vec2 dir = re - rd;
@@ -174,7 +213,7 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
       // Side and ranking (every admissible point is a valid placement; certification
       // follows): the distance right of the front line, in double. Within 1e-9 of the front
       // length squared counts as on the line, so rounded lattices choose as exact ones do.
-      const Vec2 cd{CGAL::to_double(c.x()), CGAL::to_double(c.y())};
+      const Vec2 cd = approx_vec(c);
       const double score = side_rule ? cross(cd - rd, dir) : 0.0;
       const double near_d = norm2(cd - rd);
       if (side_rule && score < -tie) continue;  // left of the front: the filled side
@@ -182,7 +221,7 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
       const bool tied = !better && score <= best_score + tie;
       if (!best || better ||
           (tied && (near_d < best_near_d - tie ||
-                    (near_d <= best_near_d + tie && K().compare_xy_2_object()(c, *best) == CGAL::SMALLER)))) {
+                    (near_d <= best_near_d + tie && compare_xy_smaller<K>(c, *best))))) {
         best = c;
         best_i = i;
         best_score = score;
@@ -193,6 +232,41 @@ std::optional<typename K::Point_2> place(const Element& d, const Element& e, Pol
     if (!best || !admit || admit(best_cd)) return best;
     rejected[best_i] = 1;
   }
+}
+
+}  // namespace detail
+
+template <class K>
+std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
+                                         Placement_scratch<K>& scratch, const std::function<bool(Vec2)>& admit) {
+  return detail::place_in<K>(d, e, shape, scratch, admit);
+}
+
+// Exact mode computes the placement first in interval arithmetic (Issue 12): when every
+// predicate is decided on the intervals and every double read off a point is within
+// Epeck's to_double precision, Epeck decides the same way and reads the same doubles
+// (its approximations are these intervals until something forces an exact value), so the
+// rounded result is Epeck's bit for bit. Otherwise the whole placement is repeated with
+// Epeck (counted in scratch.interval_fallbacks).
+template <class K>
+std::optional<Vec2> place_rounded(const Element& d, const Element& e, Poly_view shape, Placement_scratch<K>& scratch,
+                                  const std::function<bool(Vec2)>& admit) {
+  if constexpr (std::is_same<K, CGAL::Epeck>::value) {
+    if (scratch.interval_first) {
+      thread_local Placement_scratch<detail::Interval_kernel> is;
+      ++scratch.interval_tries;
+      try {
+        const auto r = detail::place_in<detail::Interval_kernel>(d, e, shape, is, admit);
+        if (!r) return std::nullopt;
+        return detail::approx_vec(*r);
+      } catch (const CGAL::Uncertain_conversion_exception&) {
+        ++scratch.interval_fallbacks;
+      }
+    }
+  }
+  const auto r = detail::place_in<K>(d, e, shape, scratch, admit);
+  if (!r) return std::nullopt;
+  return Vec2{CGAL::to_double(r->x()), CGAL::to_double(r->y())};
 }
 
 template <class K>

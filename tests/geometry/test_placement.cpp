@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "afpack/core/shape.h"
 #include "afpack/geometry/contact.h"
@@ -167,4 +168,68 @@ TEST(Placement, NoIntersectionMeansNoPlacement) {
   // Parallel walls farther apart than the particle: no point touches both.
   const Vec2 w1[2] = {{0, 0}, {10, 0}}, w2[2] = {{10, 5}, {0, 5}};
   EXPECT_FALSE(place<EK>(Element::segment(w1), Element::segment(w2), pv(sq), s));
+}
+
+// Exact mode's interval-first placement (Issue 12) must round to the same doubles as
+// Epeck throughout, bit for bit, on generic inputs (decided on intervals) and on
+// degenerate ones (collinear shared edges of a lattice, tangent loci: Epeck's fallback).
+TEST(Placement, IntervalFirstRoundsAsEpeckBitForBit) {
+  Rng rng(23);
+  Placement_scratch<EK> on, off;
+  off.interval_first = false;
+  long compared = 0, placed = 0;
+  auto check = [&](const Element& d, const Element& e, Poly_view shape) {
+    const auto a = place_rounded<EK>(d, e, shape, on);
+    const auto b = place_rounded<EK>(d, e, shape, off);
+    const auto x = place<EK>(d, e, shape, off);  // the exact point, rounded here
+    ++compared;
+    ASSERT_EQ(a.has_value(), x.has_value());
+    ASSERT_EQ(b.has_value(), x.has_value());
+    if (!x) return;
+    ++placed;
+    const double xx = CGAL::to_double(x->x()), xy = CGAL::to_double(x->y());
+    EXPECT_EQ(a->x, xx);  // bitwise: doubles compared with ==, never with a tolerance
+    EXPECT_EQ(a->y, xy);
+    EXPECT_EQ(b->x, xx);
+    EXPECT_EQ(b->y, xy);
+  };
+  const Vec2 wall[2] = {{-5, 0}, {5, 0}}, left[2] = {{0, 10}, {0, 0}};
+  for (int i = 0; i < 300; ++i) {
+    const auto pd = convex_hull_exact(instance(make_random_convex(3 + (int)rng.below(8), rng), 1.0, 6.28 * rng.uniform01(), {0, 0}));
+    const Vec2 ce{1.2 + rng.uniform01(), 2 * rng.uniform01() - 1};
+    const auto pe = convex_hull_exact(
+        instance(make_random_convex(3 + (int)rng.below(8), rng), 0.8 + 0.4 * rng.uniform01(), 6.28 * rng.uniform01(), ce));
+    const auto pn = convex_hull_exact(
+        instance(make_random_convex(3 + (int)rng.below(8), rng), 0.5 + rng.uniform01(), 6.28 * rng.uniform01(), {0, 0}));
+    if (polygon_contact<EK>(pv(pd), pv(pe)) == Contact_state::overlap) continue;
+    check(Element::polygon(pv(pd), {0, 0}), Element::polygon(pv(pe), ce), pv(pn));
+    const Vec2 up{0, 1.5 + rng.uniform01()};
+    std::vector<Vec2> pu = pd;
+    for (Vec2& q : pu) q = q + up;
+    check(Element::polygon(pv(pu), up), Element::segment(wall), pv(pn));
+    check(Element::segment(wall), Element::polygon(pv(pu), up), pv(pn));
+    check(Element::segment(wall), Element::segment(left), pv(pn));
+  }
+  const long generic_fallbacks = on.interval_fallbacks;
+  // A square lattice, also far from the origin (coordinates rounded off the lattice):
+  // the loci share whole edges.
+  const Shape sq = make_regular(4);
+  for (double off0 : {0.0, 1e7 + 0.1}) {
+    for (int i = 0; i < 20; ++i) {
+      const double s = 1.0 + 0.05 * i;
+      const auto a = convex_hull_exact(instance(sq, s, 0.7853981633974483, {off0, off0}));
+      const double w = std::sqrt(2.0) * s;  // side of the square of circumradius s
+      const auto b = convex_hull_exact(instance(sq, s, 0.7853981633974483, {off0 + w, off0}));
+      const auto n = convex_hull_exact(instance(sq, s, 0.7853981633974483, {0, 0}));
+      check(Element::polygon(pv(a), {off0, off0}), Element::polygon(pv(b), {off0 + w, off0}), pv(n));
+      check(Element::polygon(pv(b), {off0 + w, off0}), Element::polygon(pv(a), {off0, off0}), pv(n));
+    }
+  }
+  std::printf("interval-first: %ld placements compared, %ld placed, fallbacks %ld generic, %ld lattice\n", compared,
+              placed, generic_fallbacks, on.interval_fallbacks - generic_fallbacks);
+  EXPECT_GT(placed, 600);
+  EXPECT_EQ(on.interval_tries, compared);
+  EXPECT_EQ(off.interval_tries, 0);
+  EXPECT_LT(generic_fallbacks, compared / 20);  // generic inputs are decided on intervals
+  EXPECT_GT(on.interval_fallbacks, generic_fallbacks);  // the lattice needs Epeck: the fallback ran
 }

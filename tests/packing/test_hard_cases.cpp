@@ -5,8 +5,10 @@
 // counted and printed (that contrast is the point), not asserted.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "afpack/io/outputs.h"
 #include "afpack/io/wkt.h"
@@ -77,10 +79,19 @@ TEST_P(HardCase, CertifiedBoundedAndDeterministic) {
   const Scene s = load(p);
   Packing a, b;
   ASSERT_NO_THROW(a = pack(s.domain, s.params));
-  ASSERT_NO_THROW(b = pack(s.domain, s.params));
+  // Exact mode's second run uses Epeck throughout instead of interval-first placements:
+  // the same bytes show both determinism and that the interval shortcut changes nothing.
+  Pack_params pb = s.params;
+  pb.interval_first = false;
+  ASSERT_NO_THROW(b = pack(s.domain, pb));
   EXPECT_FALSE(a.stats.iteration_cap);
   const std::string wa = particles_wkt(a.particles);
   EXPECT_EQ(wa, particles_wkt(b.particles)) << "second run differs";
+  if (p.kernel == Kernel_mode::exact) {
+    EXPECT_GT(a.stats.interval_placements, 0);
+    EXPECT_LE(a.stats.interval_fallbacks, a.stats.interval_placements);
+    EXPECT_EQ(b.stats.interval_placements, 0);
+  }
   const Verify_report r = verify_packing(s.domain, parse_wkt_particles(wa, "mem"));
   EXPECT_EQ(r.overlapping_pairs, 0) << r.to_json();
   EXPECT_EQ(r.outside, 0) << r.to_json();
@@ -102,6 +113,34 @@ TEST_P(HardCase, CertifiedBoundedAndDeterministic) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Suite, HardCase, ::testing::ValuesIn(all_params()), name_of);
+
+// The paper scenes in exact mode, both forms: interval-first placements give the bytes
+// of Epeck throughout (Issue 12's promise that exact mode's output did not change).
+class PaperExact : public ::testing::TestWithParam<Param> {};
+TEST_P(PaperExact, IntervalFirstIsEpeckBitForBit) {
+  Scene s = load_scene(std::string(AFPACK_SOURCE_DIR) + "/data/paper/" + GetParam().scene + ".json");
+  s.params.method = GetParam().method;
+  s.params.kernel = Kernel_mode::exact;
+  const Packing a = pack(s.domain, s.params);
+  s.params.interval_first = false;
+  const Packing b = pack(s.domain, s.params);
+  EXPECT_GT(a.particles.count(), 0u);
+  EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles));
+  std::printf("%s %s: %ld interval placements, %ld fell back to Epeck\n", GetParam().scene.c_str(),
+              GetParam().method.c_str(), a.stats.interval_placements, a.stats.interval_fallbacks);
+}
+std::vector<Param> paper_params() {
+  std::vector<std::string> names;  // every scene in data/paper, in name order
+  for (const auto& f : std::filesystem::directory_iterator(std::string(AFPACK_SOURCE_DIR) + "/data/paper"))
+    if (f.path().extension() == ".json") names.push_back(f.path().stem().string());
+  std::sort(names.begin(), names.end());
+  std::vector<Param> v;
+  for (const auto& sc : names)
+    for (const char* m : {"closed", "open"}) v.push_back({sc, m, Kernel_mode::exact});
+  return v;
+}
+INSTANTIATE_TEST_SUITE_P(Paper, PaperExact, ::testing::ValuesIn(paper_params()),
+                         [](const ::testing::TestParamInfo<Param>& i) { return i.param.scene + "_" + i.param.method; });
 
 TEST(HardCaseFast, FailuresAreCountedAndShown) {
   long total_over = 0, total_out = 0;

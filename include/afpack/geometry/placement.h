@@ -23,6 +23,10 @@ struct Element {
 template <class K>
 struct Placement_scratch {
   std::vector<typename K::Point_2> locus_d, locus_e, candidates;
+  // Exact kernel only: place_rounded() tries interval arithmetic first (same result, bit for bit);
+  // tries and fallbacks to Epeck are counted. Off: Epeck throughout (the test oracle).
+  bool interval_first = true;
+  long interval_tries = 0, interval_fallbacks = 0;
 };
 
 /// Alg. 3: the reference point c of the new particle (vertex offsets `shape`) such
@@ -45,6 +49,14 @@ template <class K>
 std::optional<typename K::Point_2> place(const Element& d, const Element& e, Poly_view shape,
                                          Placement_scratch<K>& scratch,
                                          const std::function<bool(Vec2)>& admit = {});
+
+/// place()'s point rounded to doubles as the packer stores it, (to_double(x), to_double(y)).
+/// Exact kernel: computed first in interval arithmetic, repeated with Epeck only where
+/// the intervals cannot decide; the doubles are the same bit for bit either way
+/// (scratch.interval_first = false: Epeck throughout).
+template <class K>
+std::optional<Vec2> place_rounded(const Element& d, const Element& e, Poly_view shape, Placement_scratch<K>& scratch,
+                                  const std::function<bool(Vec2)>& admit = {});
 
 /// Every point where the particle touches two elements whose loci (minkowski_locus of
 /// each element with the particle's offsets) are l1 and l2: the points of the loci

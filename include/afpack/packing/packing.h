@@ -22,6 +22,9 @@ struct Layer_params {
 struct Pack_params {
   Particle_params particles;
   Kernel_mode kernel = Kernel_mode::filtered;
+  /// exact kernel: each placement is tried in interval arithmetic first, with the same
+  /// result bit for bit (false: Epeck throughout; the tests' oracle for that claim).
+  bool interval_first = true;
   /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" heuristic.
   std::string method = "closed";
   std::uint64_t seed = 1;
@@ -90,6 +93,8 @@ struct Pack_stats {
   long dead_segments = 0;       ///< segments closed without a particle
   long rounding_repairs = 0;    ///< rounded particles nudged off a touching neighbour
   long exact_handoffs = 0;      ///< decisions handed to an exact predicate
+  long interval_placements = 0; ///< exact kernel: placements tried in interval arithmetic first
+  long interval_fallbacks = 0;  ///< ... of which undecided on intervals and repeated with Epeck
   long resampled = 0;           ///< candidates dropped after failing on 8 segments in a row
   bool iteration_cap = false;   ///< safety cap hit (should never happen)
   long reseeds = 0;             ///< completeness pass: new fronts started where room was left

@@ -153,6 +153,7 @@ std::size_t Placement_engine<K>::init_engine() {
   m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
   m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
   m_out.particles.first.push_back(0);
+  m_scratch.interval_first = m_p.interval_first;
   // Reserve for the most particles the domain can hold (smallest size, density 1):
   // untouched reserved pages cost no memory, and growth would copy everything.
   double amin = HUGE_VAL;  // smallest particle area: random shapes hold >= 5% of their circle

@@ -123,10 +123,10 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
       pieces(el, m_pd);
       for (const Element& x : m_pd)
         for (int flip = 0; flip < 2; ++flip) {
-          const auto pc = flip ? place<K>(Element::segment(two), x, cand.view(), m_scratch)
-                               : place<K>(x, Element::segment(two), cand.view(), m_scratch);
+          const auto pc = flip ? place_rounded<K>(Element::segment(two), x, cand.view(), m_scratch)
+                               : place_rounded<K>(x, Element::segment(two), cand.view(), m_scratch);
           if (!pc) continue;
-          Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+          Vec2 q = *pc;
           if (cross(re - rd, q - rd) >= 0) continue;  // not on the front's empty side
           if (certify(cand, q, el, -2, w) && m_over.empty()) {
             c = q;

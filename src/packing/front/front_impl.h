@@ -66,9 +66,9 @@ class Front_packer : Placement_engine<K> {
     if (compound) admit = [&](Vec2 q) { return !overlaps_compound_piece(q, cand); };
     for (const Element& a : m_pd)
       for (const Element& b : m_pe) {
-        const auto pc = place<K>(a, b, cand.view(), m_scratch, admit);
+        const auto pc = place_rounded<K>(a, b, cand.view(), m_scratch, admit);
         if (!pc) continue;
-        const Vec2 q{CGAL::to_double(pc->x()), CGAL::to_double(pc->y())};
+        const Vec2 q = *pc;
         const double score = cross(q - rd, dir);
         if (!found || score > best) {
           found = true;
@@ -440,6 +440,8 @@ Packing Front_packer<K>::run() {
     if (!reseed(cand)) break;
     started = true;
   }
+  m_out.stats.interval_placements = m_scratch.interval_tries;
+  m_out.stats.interval_fallbacks = m_scratch.interval_fallbacks;
   m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return std::move(m_out);
 }
