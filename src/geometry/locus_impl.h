@@ -39,14 +39,17 @@ int compare_angle(const typename K::Vector_2& u, const typename K::Vector_2& v) 
   return o == CGAL::LEFT_TURN ? -1 : (o == CGAL::RIGHT_TURN ? 1 : 0);
 }
 
-// Index of the lowest vertex, leftmost among equals: the merge starts there, so both
-// edge sequences run through angles [0, 2 pi) in order.
-template <class K>
-int lowest_vertex(const std::vector<typename K::Point_2>& p) {
-  auto cmp = K().compare_yx_2_object();
+// Index of the lowest vertex, leftmost among equals, of the polygon s * p (s = +1 or
+// -1, exact in double): the merge starts there, so both edge sequences run through
+// angles [0, 2 pi) in order. The vertices are doubles in every kernel, so comparing the
+// doubles is exact (Epick's compare_yx_2 has no static filter: a rounding-mode switch
+// per call, 4 % of a filtered run).
+inline int lowest_vertex(Poly_view p, double s) {
   int best = 0;
-  for (int i = 1; i < static_cast<int>(p.size()); ++i)
-    if (cmp(p[i], p[best]) == CGAL::SMALLER) best = i;
+  for (int i = 1; i < p.n; ++i) {
+    const double y = s * p[i].y, yb = s * p[best].y;
+    if (y < yb || (y == yb && s * p[i].x < s * p[best].x)) best = i;
+  }
   return best;
 }
 
@@ -64,7 +67,7 @@ struct Negated_shape {
     const Rounding_for<K> rounding;
     p.clear();
     for (int j = 0; j < b.n; ++j) p.emplace_back(-b[j].x, -b[j].y);  // -B: still CCW (rotation by pi)
-    lowest = lowest_vertex<K>(p);
+    lowest = lowest_vertex(b, -1);
   }
 };
 
@@ -79,7 +82,7 @@ void merge_locus(Poly_view a, const Negated_shape<K>& nb, std::vector<typename K
   for (int i = 0; i < a.n; ++i) pa.emplace_back(a[i].x, a[i].y);
   const std::vector<P>& pb = nb.p;
   const int n = a.n, m = static_cast<int>(pb.size());
-  const int ia = lowest_vertex<K>(pa), ib = nb.lowest;
+  const int ia = lowest_vertex(a, 1), ib = nb.lowest;
   auto vec = K().construct_vector_2_object();
   auto add = K().construct_translated_point_2_object();
   const P origin = CGAL::ORIGIN;

@@ -2,9 +2,15 @@
 // exactness under filtered/exact where plain double may err.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
+#include "../../src/packing/engine/filters.h"
+#include "afpack/core/rng.h"
+#include "afpack/core/shape.h"
 #include "afpack/geometry/contact.h"
+#include "afpack/geometry/hull.h"
 #include "afpack/geometry/kernels.h"
 
 using namespace afpack;
@@ -82,4 +88,68 @@ TEST(Contact, ExactKernelsDecideOneUlpFarFromTheOrigin) {
   EXPECT_EQ(polygon_contact<Exact_kernel>(pv(base), pv(tip)), Contact_state::touch);
   EXPECT_EQ(polygon_contact<Filtered_kernel>(pv(base), pv(tip_in)), Contact_state::overlap);
   EXPECT_EQ(polygon_contact<Exact_kernel>(pv(base), pv(tip_in)), Contact_state::overlap);
+}
+
+// The engine's double filter in front of the exact SAT (src/packing/engine/filters.h):
+// whatever it proves must be the exact answer (Epeck's polygon_contact), and exact
+// touches must never be proven either way. Pairs: random convex polygons, a random
+// edge normal and gaps from clear (1e-1) to a few ulps, on either side of contact, at the
+// origin and far from it (1e6).
+TEST(Contact, ProvenDoubleFilterAgreesWithExactSat) {
+  Rng rng(31);
+  long proven = 0, undecided = 0, total = 0, touches = 0;
+  std::vector<Vec2> a, b;
+  for (int it = 0; it < 4000; ++it) {
+    const double off = (it % 2) ? 1e6 : 0.0;
+    const Shape sa = make_random_convex(3 + (int)rng.below(8), rng), sb = make_random_convex(3 + (int)rng.below(8), rng);
+    transform_shape(sa, 6.28 * rng.uniform01(), 1.0, 1.0, a);
+    transform_shape(sb, 6.28 * rng.uniform01(), 0.5 + rng.uniform01(), 0.5 + rng.uniform01(), b);
+    // u: the outward normal of an edge of a. Moved along u until b's support meets that
+    // edge's line, b touches the edge (to rounding) when its extreme vertex falls within it.
+    const int e = (int)rng.below((unsigned)a.size());
+    const Vec2 ed = a[(e + 1) % a.size()] - a[e];
+    const Vec2 u = (1.0 / norm(ed)) * Vec2{ed.y, -ed.x};
+    double ha = -HUGE_VAL, lb = HUGE_VAL;
+    for (const Vec2& p : a) ha = std::max(ha, dot(p, u));
+    for (const Vec2& p : b) lb = std::min(lb, dot(p, u));
+    const double gaps[] = {1e-1, 1e-6, 1e-12, 1e-15, 0, -1e-15, -1e-12, -1e-6, -1e-1, -0.5};
+    const double t = ha - lb + gaps[it % 10];
+    std::vector<Vec2> pa = a, pb = b;
+    for (Vec2& p : pa) p = p + Vec2{off, off};
+    for (Vec2& p : pb) p = p + Vec2{off + t * u.x, off + t * u.y};
+    const Contact_state ex = polygon_contact<Exact_kernel>(pv(pa), pv(pb));
+    const int f = detail::proven_contact(pv(pa), pv(pb));
+    ++total;
+    touches += ex == Contact_state::touch;
+    if (f < 0) {
+      ++undecided;
+      continue;
+    }
+    ++proven;
+    EXPECT_EQ(f, static_cast<int>(ex)) << "iteration " << it;
+    EXPECT_NE(ex, Contact_state::touch);
+  }
+  // Exact touches: a polygon on a dyadic grid (exact arithmetic below) and its point
+  // reflection through an edge's midpoint share that edge.
+  for (int it = 0; it < 500; ++it) {
+    transform_shape(make_random_convex(3 + (int)rng.below(8), rng), 6.28 * rng.uniform01(), 1.0, 1.0, a);
+    for (Vec2& p : a) p = Vec2{std::round(p.x * 1024) / 1024 + 1e3 * (it % 2), std::round(p.y * 1024) / 1024};
+    if (!is_strictly_convex_ccw(pv(a))) continue;
+    const int e = (int)rng.below((unsigned)a.size());
+    const Vec2 m2 = a[e] + a[(e + 1) % a.size()];  // twice the midpoint
+    b.clear();
+    for (const Vec2& p : a) b.push_back(m2 - p);
+    const Contact_state ex = polygon_contact<Exact_kernel>(pv(a), pv(b));
+    ASSERT_EQ(ex, Contact_state::touch);
+    ++touches;
+    ++total;
+    const int f = detail::proven_contact(pv(a), pv(b));
+    EXPECT_LT(f, 0) << "an exact touch was decided in double";
+    undecided += f < 0;
+  }
+  std::printf("proven_contact: %ld of %ld decided in double, %ld left to the exact SAT (%ld exact touches)\n", proven,
+              total, undecided, touches);
+  EXPECT_GT(proven, total / 2);  // clear cases are decided...
+  EXPECT_GT(touches, 300);       // ...and exact touches occur, none of them decided
+  EXPECT_GE(undecided, touches);
 }

@@ -22,8 +22,10 @@ void Placement_engine<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e
       return;
     }
     if (separated_along(v, w, ps.center[j] - c) || separated_along(w, v, c - ps.center[j])) return;
-    ++m_out.stats.exact_handoffs;
-    if (polygon_contact<K>(v, w) == Contact_state::overlap) out.push_back(j);
+    const int proven = proven_contact(v, w);
+    if (proven == 0) return;
+    if (proven < 0) ++m_out.stats.exact_handoffs;
+    if (proven == 2 || polygon_contact<K>(v, w) == Contact_state::overlap) out.push_back(j);
   });
 }
 
