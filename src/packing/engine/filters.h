@@ -53,28 +53,34 @@ inline bool strictly_left_of_line(Poly_view a, Vec2 s, Vec2 e) {
 /// only spares the hand-off (bench_box_1e5, filtered: 54 % of hand-offs were separated
 /// pairs, 46 % overlapping, none touching).
 inline int proven_contact(Poly_view a, Poly_view b) {
-  constexpr double k = 3 * DBL_EPSILON + 16 * DBL_EPSILON * DBL_EPSILON;
-  auto side = [](Poly_view e, Poly_view v) {  // 0: separating edge; 2: vertex inside; -1
-    unsigned inside = (v.n < 32) ? (1u << v.n) - 1 : 0;  // vertices of v left of every edge so far
-    for (int i = 0; i < e.n; ++i) {
-      const Vec2 s = e[i], d = e[(i + 1) % e.n] - s;
-      bool all_right = true;
-      for (int j = 0; j < v.n; ++j) {
-        const Vec2 w = v[j] - s;
-        const double l = d.x * w.y, r = d.y * w.x, det = l - r;
-        const double bound = k * (std::fabs(l) + std::fabs(r)) + DBL_MIN;  // DBL_MIN: underflow
-        if (!(det < -bound)) all_right = false;
-        if (!(det > bound)) inside &= ~(1u << (j & 31));
-      }
-      if (all_right) return 0;
-    }
-    return inside ? 2 : -1;
+  // Sign of the orientation (e_i, e_i+1, v): +1 proven left, -1 proven right, 0 unproven.
+  auto orient = [](Poly_view e, int i, Vec2 v) {
+    constexpr double k = 3 * DBL_EPSILON + 16 * DBL_EPSILON * DBL_EPSILON;
+    const Vec2 s = e[i], d = e[i + 1 == e.n ? 0 : i + 1] - s, w = v - s;
+    const double l = d.x * w.y, r = d.y * w.x, det = l - r;
+    const double bound = k * (std::fabs(l) + std::fabs(r)) + DBL_MIN;  // DBL_MIN: underflow
+    return det > bound ? 1 : (det < -bound ? -1 : 0);
   };
-  const int ab = side(a, b);
-  if (ab == 0) return 0;
-  const int ba = side(b, a);
-  if (ba == 0) return 0;
-  return (ab == 2 || ba == 2) ? 2 : -1;
+  // Each scan stops at the first vertex (edge) that spoils it: most cost O(n + m).
+  auto separating_edge = [&](Poly_view e, Poly_view v) {
+    for (int i = 0; i < e.n; ++i) {
+      int j = 0;
+      while (j < v.n && orient(e, i, v[j]) < 0) ++j;
+      if (j == v.n) return true;
+    }
+    return false;
+  };
+  auto vertex_inside = [&](Poly_view e, Poly_view v) {
+    for (int j = 0; j < v.n; ++j) {
+      int i = 0;
+      while (i < e.n && orient(e, i, v[j]) > 0) ++i;
+      if (i == e.n && e.n > 2) return true;
+    }
+    return false;
+  };
+  if (separating_edge(a, b) || separating_edge(b, a)) return 0;
+  if (vertex_inside(a, b) || vertex_inside(b, a)) return 2;
+  return -1;
 }
 
 }  // namespace afpack::detail
