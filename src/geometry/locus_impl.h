@@ -35,8 +35,11 @@ template <class K>
 int compare_angle(const typename K::Vector_2& u, const typename K::Vector_2& v) {
   const int hu = half_turn<K>(u), hv = half_turn<K>(v);
   if (hu != hv) return hu < hv ? -1 : 1;
-  const CGAL::Orientation o = K().orientation_2_object()(u, v);
-  return o == CGAL::LEFT_TURN ? -1 : (o == CGAL::RIGHT_TURN ? 1 : 0);
+  // As points (the origin, u, v): the same determinant, exactly, but Epick filters the
+  // three-point form statically and the two-vector form with a rounding-mode switch.
+  const typename K::Point_2 o = CGAL::ORIGIN;
+  const CGAL::Orientation r = K().orientation_2_object()(o, o + u, o + v);
+  return r == CGAL::LEFT_TURN ? -1 : (r == CGAL::RIGHT_TURN ? 1 : 0);
 }
 
 // Index of the lowest vertex, leftmost among equals, of the polygon s * p (s = +1 or
