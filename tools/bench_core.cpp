@@ -68,7 +68,7 @@ void BM_place_polygons(benchmark::State& st) {
   const Vec2 ca = polygon_centroid({a.data(), (int)a.size()}), cb = polygon_centroid({b.data(), (int)b.size()});
   int found = 0;
   for (auto _ : st) {
-    auto c = place<K>(Element::polygon({a.data(), (int)a.size()}, ca), Element::polygon({b.data(), (int)b.size()}, cb),
+    auto c = place_rounded<K>(Element::polygon({a.data(), (int)a.size()}, ca), Element::polygon({b.data(), (int)b.size()}, cb),
                       offsets().view(), s);
     found += c.has_value();
     benchmark::DoNotOptimize(c);
@@ -84,7 +84,7 @@ void BM_place_polygon_wall(benchmark::State& st) {
   const Vec2 ca = polygon_centroid({a.data(), (int)a.size()});
   int found = 0;
   for (auto _ : st) {
-    auto c = place<K>(Element::polygon({a.data(), (int)a.size()}, ca), Element::segment(wall), offsets().view(), s);
+    auto c = place_rounded<K>(Element::polygon({a.data(), (int)a.size()}, ca), Element::segment(wall), offsets().view(), s);
     found += c.has_value();
     benchmark::DoNotOptimize(c);
   }
@@ -97,7 +97,7 @@ void BM_place_walls(benchmark::State& st) {
   static const Vec2 bottom[2] = {{0, 0}, {10, 0}}, left[2] = {{0, 10}, {0, 0}};
   int found = 0;
   for (auto _ : st) {
-    auto c = place<K>(Element::segment(bottom), Element::segment(left), offsets().view(), s);
+    auto c = place_rounded<K>(Element::segment(bottom), Element::segment(left), offsets().view(), s);
     found += c.has_value();
     benchmark::DoNotOptimize(c);
   }

@@ -467,6 +467,7 @@ int cmd_pack(int argc, char** argv) {
   r["front_length"] = pk.front_length;  // [particles placed, front nodes] samples
   r["time_s"] = st.time_s;
   r["verify_time_s"] = vr.time_s;
+  r["peak_rss_bytes"] = peak_rss_bytes();  // so far: packing and verification (outputs are streamed)
   // The pipeline: pack -> verify -> (mesh) -> (effects); only what the scene asks runs.
   r["stages"] = nlohmann::ordered_json::array();
   r["stages"].push_back({{"name", "pack"}, {"time_s", st.time_s}});

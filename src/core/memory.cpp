@@ -1,6 +1,9 @@
 #include "afpack/core/memory.h"
 
 #include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <string>
 
 #ifdef __linux__
 #include <malloc.h>
@@ -31,6 +34,13 @@ void keep_freed_memory() {
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
 #endif
+}
+
+long peak_rss_bytes() {
+  std::ifstream in("/proc/self/status");
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return std::atol(line.c_str() + 6) * 1024;
+  return -1;
 }
 
 }  // namespace afpack

@@ -132,6 +132,9 @@ check time-limit 0 '"complete": false' "$bin" pack "$data/bench_box_1e5.json" --
 grep -q '"certified": true' "$tmp/tl/report.json" || { echo "FAIL: time-limited packing not certified"; fail=1; }
 check time-limit-bad 2 "--time-limit: 'soon' is not a number" "$bin" pack "$tmp/plain.json" --out "$tmp/tlb" --time-limit soon
 grep -q '"complete": true' "$tmp/o/report.json" || { echo "FAIL: a full packing is not marked complete"; fail=1; }
+# The peak RSS is reported, and it is at least the particle storage it must hold.
+python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); sys.exit(0 if r["peak_rss_bytes"] >= 64 * r["particles"] else 1)' \
+  "$tmp/o/report.json" || { echo "FAIL: report.json peak_rss_bytes missing or below the particles' storage"; fail=1; }
 # SIGINT / SIGTERM at several points of a real run: the previous output stays as it was
 # (or, if the run had finished, is fully replaced) and no staging directory is left.
 "$bin" pack "$data/bench_box_1e5.json" --out "$tmp/sg" --max-particles 20000 > /dev/null 2>&1

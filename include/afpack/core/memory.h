@@ -12,4 +12,7 @@ void advise_huge_pages(const void* p, std::size_t bytes);
 /// of being returned to the kernel and faulted in again. glibc only; a no-op elsewhere.
 void keep_freed_memory();
 
+/// The process's peak resident set so far (Linux VmHWM), in bytes; -1 where unknown.
+long peak_rss_bytes();
+
 }  // namespace afpack
