@@ -300,3 +300,24 @@ TEST(RandomScenes, CertifiedAndComplete) {
                 a / s.domain.area(), p.stats.reseeds, r.led_radius / rmin);
   }
 }
+
+// --time-limit in a scene whose fronts die every few particles (hexagons of size 1 to 182
+// in a radius-13 circle with a C-shaped hole: most candidates never fit, the packer
+// reseeds 35 times). The limit was checked every 256 iterations of a front only, so a
+// 50 ms limit ran the whole 0.2-0.3 s packing (fuzz_scene: 2 s limit, 10 s under ASan).
+// Now it stops near the limit with a certified partial packing. The bound is 5x the
+// limit (a functional bound, not a benchmark: the overrun is one 16-iteration granule).
+TEST(TimeLimit, HoldsAcrossReseeds) {
+  Scene s = load_scene(std::string(AFPACK_SOURCE_DIR) + "/tests/fuzz/regressions/scene/time_limit_reseeds.json");
+  Pack_params full = s.params;
+  const Packing all = pack(s.domain, full);
+  ASSERT_FALSE(all.stats.time_limited);
+  s.params.time_limit_s = 0.02;
+  const Packing pk = pack(s.domain, s.params);
+  if (all.stats.time_s < 0.1) GTEST_SKIP() << "the full packing took only " << all.stats.time_s << " s here";
+  EXPECT_TRUE(pk.stats.time_limited);
+  EXPECT_LT(pk.stats.time_s, 0.1);
+  EXPECT_LT(pk.particles.count(), all.particles.count());
+  const Verify_report r = verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "mem"));
+  EXPECT_TRUE(r.certified());
+}

@@ -300,7 +300,7 @@ Packing Front_packer<K>::run() {
     int failures = 0;
     for (; (long)m_out.particles.count() < m_p.max_particles; ++it) {
       if (it > cap) { m_out.stats.iteration_cap = true; break; }
-      if ((it & 255) == 0 && out_of_time(t0)) {
+      if ((it & 15) == 0 && out_of_time(t0)) {
         m_out.stats.time_limited = true;
         break;
       }
@@ -437,6 +437,13 @@ Packing Front_packer<K>::run() {
     }
     }
     if ((long)m_out.particles.count() >= m_p.max_particles || m_out.stats.iteration_cap || m_out.stats.time_limited) break;
+    // Each reseed starts a short front (in a cramped domain, a few iterations each), so
+    // the loop's every-256-iterations check alone let a run overrun its limit several
+    // times (fuzz_scene: a 2 s limit, 10 s under ASan).
+    if (out_of_time(t0)) {
+      m_out.stats.time_limited = true;
+      break;
+    }
     if (!reseed(cand)) break;
     started = true;
   }
