@@ -67,7 +67,6 @@ struct Negated_shape {
   std::vector<typename K::Point_2> p;
   int lowest = 0;
   void prepare(Poly_view b) {
-    const Rounding_for<K> rounding;
     p.clear();
     for (int j = 0; j < b.n; ++j) p.emplace_back(-b[j].x, -b[j].y);  // -B: still CCW (rotation by pi)
     lowest = lowest_vertex(b, -1);

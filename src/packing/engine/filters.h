@@ -30,22 +30,27 @@ inline bool separated_along(Poly_view a, Poly_view b, Vec2 u) {
   return bmin - amax > 2.0 * gamma2 * m * (1 + 2 * DBL_EPSILON) + DBL_MIN;
 }
 
-/// Proven: all vertices of a strictly left of the line s -> e (orientation filter with
-/// the static error bound of Shewchuk's orient2d, 3 eps + 16 eps^2).
+/// The orientation of p relative to the line s -> s + d, proven in double with the
+/// static error bound of Shewchuk's orient2d (3 eps + 16 eps^2; DBL_MIN for underflow):
+/// +1 strictly left, -1 strictly right, 0 not proven either way.
+inline int proven_orientation(Vec2 s, Vec2 d, Vec2 p) {
+  constexpr double k = 3 * DBL_EPSILON + 16 * DBL_EPSILON * DBL_EPSILON;
+  const Vec2 w = p - s;
+  const double l = d.x * w.y, r = d.y * w.x, det = l - r;
+  const double bound = k * (std::fabs(l) + std::fabs(r)) + DBL_MIN;
+  return det > bound ? 1 : (det < -bound ? -1 : 0);
+}
+
+/// Proven: all vertices of a strictly left of the line s -> e.
 inline bool strictly_left_of_line(Poly_view a, Vec2 s, Vec2 e) {
   const Vec2 d = e - s;
-  for (int i = 0; i < a.n; ++i) {
-    const Vec2 w = a[i] - s;
-    const double l = d.x * w.y, r = d.y * w.x;
-    const double det = l - r;
-    const double bound = (3 * DBL_EPSILON + 16 * DBL_EPSILON * DBL_EPSILON) * (std::fabs(l) + std::fabs(r));
-    if (!(det > bound)) return false;
-  }
+  for (int i = 0; i < a.n; ++i)
+    if (proven_orientation(s, d, a[i]) <= 0) return false;
   return true;
 }
 
 /// The contact state of two convex CCW polygons where double arithmetic proves it, with
-/// the orient2d error bound of strictly_left_of_line on every edge-vertex orientation:
+/// proven_orientation on every edge-vertex orientation:
 /// 0 (separation) if an edge of one has every vertex of the other strictly on its right;
 /// 2 (overlap) if a vertex of one is strictly left of every edge of the other (strictly
 /// inside it); -1 when neither is proven (touching or nearly: the exact SAT decides).
@@ -53,14 +58,7 @@ inline bool strictly_left_of_line(Poly_view a, Vec2 s, Vec2 e) {
 /// only spares the hand-off (bench_box_1e5, filtered: 54 % of hand-offs were separated
 /// pairs, 46 % overlapping, none touching).
 inline int proven_contact(Poly_view a, Poly_view b) {
-  // Sign of the orientation (e_i, e_i+1, v): +1 proven left, -1 proven right, 0 unproven.
-  auto orient = [](Poly_view e, int i, Vec2 v) {
-    constexpr double k = 3 * DBL_EPSILON + 16 * DBL_EPSILON * DBL_EPSILON;
-    const Vec2 s = e[i], d = e[i + 1 == e.n ? 0 : i + 1] - s, w = v - s;
-    const double l = d.x * w.y, r = d.y * w.x, det = l - r;
-    const double bound = k * (std::fabs(l) + std::fabs(r)) + DBL_MIN;  // DBL_MIN: underflow
-    return det > bound ? 1 : (det < -bound ? -1 : 0);
-  };
+  auto orient = [](Poly_view e, int i, Vec2 v) { return proven_orientation(e[i], e[i + 1 == e.n ? 0 : i + 1] - e[i], v); };
   // Each scan stops at the first vertex (edge) that spoils it: most cost O(n + m).
   auto separating_edge = [&](Poly_view e, Poly_view v) {
     for (int i = 0; i < e.n; ++i) {
