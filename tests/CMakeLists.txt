@@ -1,5 +1,5 @@
 # Exact oracles (GJK pairs, the gravity heuristic) shared with tools/ (CGAL-heavy: compiled once).
-add_library(afpack_testlib STATIC support/gjk_oracle.cpp support/gravity_oracle.cpp)
+add_library(afpack_testlib STATIC support/gjk_oracle.cpp support/gravity_oracle.cpp support/spaces_oracle.cpp)
 target_include_directories(afpack_testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(afpack_testlib PUBLIC afpack_core)
 target_compile_options(afpack_testlib PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})

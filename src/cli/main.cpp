@@ -37,7 +37,7 @@ const char* usage =
     "\n"
     "usage:\n"
     "  afpack pack SCENE.json --out DIR [--seed N] [--kernel fast|filtered|exact] [--max-particles N]\n"
-    "              [--method open|closed|gravity] [--time-limit S] [--json] [--quiet]\n"
+    "              [--method open|closed|gravity|density] [--time-limit S] [--json] [--quiet]\n"
     "      Packs the scene and writes DIR/report.json and the scene's \"outputs\" (default particles.wkt,\n"
     "      particles.csv, domain.wkt, packing.svg; \"mesh\" adds the particle + void mesh files, \"BODIES.DAT\"\n"
     "      the LMGC90 bodies)\n"
@@ -339,10 +339,9 @@ int cmd_pack(int argc, char** argv) {
   if (const auto* k = a.get("--kernel")) sc.params.kernel = sc.mesh.kernel = parse_kernel_mode(*k, "--kernel");
   if (const auto* m = a.get("--max-particles")) sc.params.max_particles = parse_long(*m, "--max-particles", 1, 100000000L);
   if (const auto* m = a.get("--method")) {
-    if (*m != "open" && *m != "closed" && *m != "gravity")
-      throw Input_error("--method: must be open, closed or gravity");
-    if (*m != "gravity" && !sc.params.layers.empty())
-      throw Input_error("--method: " + *m + ": the scene has layers, which only the gravity heuristic packs");
+    if (!known_method(*m)) throw Input_error("--method: must be open, closed, gravity or density");
+    if (!heuristic_method(*m) && !sc.params.layers.empty())
+      throw Input_error("--method: " + *m + ": the scene has layers, which only the gravity and density heuristics pack");
     sc.params.method = *m;
   }
 
@@ -430,7 +429,7 @@ int cmd_pack(int argc, char** argv) {
                 {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap},
                 {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
                 {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s}};
-  if (sc.params.method == "gravity") {
+  if (heuristic_method(sc.params.method)) {
     // Torres's efficiency: packed area over the container's (the domain's, or below the
     // last layer's top).
     double container = sc.domain.area();

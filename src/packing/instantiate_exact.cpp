@@ -6,7 +6,7 @@
 
 namespace afpack::detail {
 Packing pack_exact(const Domain& d, const Pack_params& p) {
-  if (p.method == "gravity") return Heuristic_packer<Exact_kernel>(d, p).run();
+  if (heuristic_method(p.method)) return Heuristic_packer<Exact_kernel>(d, p).run();
   return Front_packer<Exact_kernel>(d, p).run();
 }
 }  // namespace afpack::detail

@@ -6,7 +6,7 @@
 
 namespace afpack::detail {
 Packing pack_filtered(const Domain& d, const Pack_params& p) {
-  if (p.method == "gravity") return Heuristic_packer<Filtered_kernel>(d, p).run();
+  if (heuristic_method(p.method)) return Heuristic_packer<Filtered_kernel>(d, p).run();
   return Front_packer<Filtered_kernel>(d, p).run();
 }
 }  // namespace afpack::detail

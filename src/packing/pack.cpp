@@ -4,8 +4,7 @@
 namespace afpack {
 
 Packing pack(const Domain& d, const Pack_params& p) {
-  if (p.method != "closed" && p.method != "open" && p.method != "gravity")
-    throw Input_error("method: must be 'closed', 'open' or 'gravity'");
+  if (!known_method(p.method)) throw Input_error("method: must be 'closed', 'open', 'gravity' or 'density'");
   switch (p.kernel) {
     case Kernel_mode::fast: return detail::pack_fast(d, p);
     case Kernel_mode::filtered: return detail::pack_filtered(d, p);

@@ -376,11 +376,11 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     return pp;
   };
   p.method = o.str("method", "closed");
-  if (p.method != "closed" && p.method != "open" && p.method != "gravity")
-    throw Input_error(source + ": method: must be \"closed\", \"open\" or \"gravity\"");
-  const bool heuristic = p.method == "gravity";
+  if (!known_method(p.method))
+    throw Input_error(source + ": method: must be \"closed\", \"open\", \"gravity\" or \"density\"");
+  const bool heuristic = heuristic_method(p.method);
   if (o.has("layers")) {
-    if (!heuristic) throw Input_error(source + ": layers: only with method \"gravity\"");
+    if (!heuristic) throw Input_error(source + ": layers: only with method \"gravity\" or \"density\"");
     if (o.has("particles")) throw Input_error(source + ": particles: not with layers (each layer has its own shapes and size)");
     const json& ls = o.raw("layers");
     if (!ls.is_array() || ls.empty()) o.fail("layers must be a non-empty list");
@@ -404,7 +404,8 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   }
   if (o.has("confine") && p.layers.empty()) throw Input_error(source + ": confine: only with layers");
   p.confine = o.boolean("confine", false);
-  if (o.has("list_area") && !heuristic) throw Input_error(source + ": list_area: only with method \"gravity\"");
+  if (o.has("list_area") && !heuristic)
+    throw Input_error(source + ": list_area: only with method \"gravity\" or \"density\"");
   p.list_area = o.positive("list_area", 0);
   p.kernel = parse_kernel_mode(o.str("kernel", "filtered"), source + ": kernel");
   p.seed = static_cast<std::uint64_t>(o.integer("seed", 0, 9007199254740991L, 1));

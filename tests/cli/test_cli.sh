@@ -195,7 +195,7 @@ for c in pack mesh stats verify; do check "help-$c" 0 "Example:" "$bin" "$c" --h
 check gravity 0 '"discarded": ' "$bin" pack "$data/torres/gravity_5-7v.json" --out "$tmp/gr" --json
 check gravity-layers 0 '"efficiency": 0.7' "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/gl" --json
 check gravity-method 0 '"method": "gravity"' "$bin" pack "$tmp/plain.json" --out "$tmp/gm" --max-particles 200 --method gravity --json
-check layers-open 2 "the scene has layers, which only the gravity heuristic packs" "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/glo" --method open
+check layers-open 2 "the scene has layers, which only the gravity and density heuristics pack" "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/glo" --method open
 # The LMGC90 export: one $bdyty per particle of the report, listed in the summary.
 cat > "$tmp/lmgc.json" <<'JSON'
 {"domain": {"type": "rectangle", "width": 20, "height": 20}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 1.0, "max": 1.2}}, "outputs": ["BODIES.DAT"]}

@@ -1,5 +1,5 @@
-// Torres's gravity heuristic (seed 001, §4.1): the first polygon in the corner, layers and
-// confine, determinism, and the filtered and exact kernels agreeing. The exact
+// Torres's gravity and density heuristics (seed 001, §4.1-4.2): the first polygon in the
+// corner, layers and confine, determinism, and the filtered and exact kernels agreeing. The exact
 // brute-force oracle checks are in test_gravity_oracle.cpp (slow under the sanitizers).
 #include <gtest/gtest.h>
 
@@ -35,13 +35,14 @@ TEST(Gravity, LayersShareTheContainerAndConfineKeepsEachInItsBand) {
   const std::string layers = R"j("layers": [
       {"height": 20, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 5}},
       {"height": 20, "shapes": [{"type": "regular", "vertices": 7, "jitter": 5}], "size": {"fixed": 3.5}}])j";
-  auto layered = [&](bool confine) {
-    return parse_scene("{" + kBox + ", " + layers + ", \"method\": \"gravity\", \"seed\": 2" +
+  auto layered = [&](bool confine, const std::string& method) {
+    return parse_scene("{" + kBox + ", " + layers + ", \"method\": \"" + method + "\", \"seed\": 2" +
                            (confine ? ", \"confine\": true" : "") + "}",
                        "t", "");
   };
+  for (const std::string method : {"gravity", "density"})
   for (bool confine : {false, true}) {
-    const Scene s = layered(confine);
+    const Scene s = layered(confine, method);
     const Packing pk = pack(s.domain, s.params);
     EXPECT_TRUE(certified(s, pk));
     ASSERT_EQ(s.params.particles.shapes.size(), 2u);
@@ -59,8 +60,40 @@ TEST(Gravity, LayersShareTheContainerAndConfineKeepsEachInItsBand) {
       second_low = second_low || (layer == 1 && lo < 20 - 1e-9);
     }
     // Unconfined, small heptagons of the second layer fall into the first layer's gaps.
-    if (!confine) {
+    if (!confine && method == "gravity") {
       EXPECT_TRUE(second_low);
     }
+  }
+}
+
+TEST(Density, FirstPolygonGoesIntoACornerOfTheBox) {
+  // Every candidate touches two walls: only a corner's two walls cut off a pocket, and
+  // a smallest pocket wins.
+  for (int seed : {1, 2, 3}) {
+    const Scene s = scene(kBox, seed, R"(, "method": "density")");
+    const Packing pk = pack(s.domain, s.params);
+    ASSERT_GE(pk.particles.count(), 1u);
+    const Poly_view v = pk.particles.poly(0);
+    const Vec2 c[4] = {{0, 0}, {40, 0}, {40, 40}, {0, 40}};
+    int touched = 0;
+    for (int k = 0; k < 4; ++k) touched += line_gap(v, c[k], c[(k + 1) % 4]) <= 1e-9;
+    EXPECT_EQ(touched, 2) << seed;
+    EXPECT_EQ(pk.sources[0][0] < 0 && pk.sources[0][1] < 0, true) << seed;
+  }
+}
+
+TEST(Density, DeterministicCertifiedAndTheKernelsAgree) {
+  for (const std::string& dom : {kBox, kHoledL}) {
+    const Scene s = scene(dom, 6, R"(, "method": "density")");
+    const Packing a = pack(s.domain, s.params), b = pack(s.domain, s.params);
+    EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles));
+    EXPECT_TRUE(certified(s, a));
+    EXPECT_GT(a.particles.count(), 10u);
+    const Scene e = scene(dom, 6, R"(, "method": "density")", "exact");
+    const Packing x = pack(e.domain, e.params);
+    ASSERT_EQ(x.particles.count(), a.particles.count());
+    for (std::size_t i = 0; i < a.particles.count(); ++i)
+      EXPECT_LE(norm(x.particles.center[i] - a.particles.center[i]), 1e-9) << i;
+    EXPECT_TRUE(certified(e, x));
   }
 }

@@ -1,10 +1,14 @@
-// Torres's gravity heuristic against an exact brute-force oracle over all source pairs
-// (tests/support/gravity_oracle.cpp): every choice is the lowest valid position and every
-// discarded polygon fits nowhere, in a box, a holed concave domain and in layers.
+// Torres's gravity and density heuristics against an exact brute-force oracle over all
+// source pairs (tests/support/gravity_oracle.cpp): every choice is the lowest valid
+// position (gravity) or a valid position of the smallest score (density, the score from
+// the spaces rebuilt from scratch, tests/support/spaces_oracle.cpp), and every discarded
+// polygon fits nowhere, in a box, a holed concave domain and in layers.
 #include <gtest/gtest.h>
 
+#include "afpack/packing/incremental_spaces.h"
 #include "gravity_fixtures.h"
 #include "gravity_oracle.h"
+#include "spaces_oracle.h"
 
 using namespace afpack;
 using namespace afpack::gravity_fixtures;
@@ -16,6 +20,10 @@ namespace {
 // none. Layers: each layer's list in turn, under its container top.
 void check_against_oracle(const Scene& s, const Packing& pk) {
   const auto& ps = pk.particles;
+  const bool density = s.params.method == "density";
+  const long nseg = static_cast<long>(s.domain.segments().size());
+  const double no_cut = s.domain.area(), tol = 1e-9 * no_cut;
+  std::vector<std::array<int, 2>> links;  // the placed particles' sources
   std::vector<std::vector<Vec2>> placed;
   std::size_t k = 0;
   long discarded = 0, entries = 0;
@@ -40,16 +48,34 @@ void check_against_oracle(const Scene& s, const Packing& pk) {
       const bool is_next =
           k < ps.count() && ps.shape[k] == c.shape && ps.angle_deg[k] == c.angle_deg && ps.size[k] == c.size;
       const long i = entries;
+      // Density: the score of c touching the oracle's sources sa and sb (walls first).
+      auto score = [&](Vec2 at, int sa, int sb) {
+        std::vector<Vec2> q;
+        for (const Vec2& o : c.offsets) q.push_back(at + o);
+        auto src = [&](int x) { return x < nseg ? -1 - x : static_cast<int>(x - nseg); };
+        return oracle::density_score(s.domain, placed, links, q, src(sa), src(sb), no_cut);
+      };
       if (is_next) {
-        const double h = -dot(ps.center[k], g);
-        const auto ans =
-            oracle::lowest_valid_position(s.domain, placed, c.offsets, g, h - 1e-7 * (1 + std::fabs(h)), lid);
-        EXPECT_FALSE(ans.found) << "polygon " << i << " (particle " << k << ") at height " << h
-                                << ": a valid position lies lower, at " << ans.height << " (" << ans.c.x << ", "
-                                << ans.c.y << ") touching sources " << ans.source_a << " and " << ans.source_b
-                                << "; chosen (" << ps.center[k].x << ", " << ps.center[k].y << ")";
         const Poly_view v = ps.poly(k);
+        if (density) {
+          const std::vector<Vec2> q(v.p, v.p + v.n);
+          const double chosen =
+              oracle::density_score(s.domain, placed, links, q, pk.sources[k][0], pk.sources[k][1], no_cut);
+          const auto ans = oracle::best_valid_position(s.domain, placed, c.offsets, score, g, chosen - tol, lid);
+          EXPECT_FALSE(ans.found) << "polygon " << i << " (particle " << k << ") scores " << chosen
+                                  << ": a valid position scores less, " << ans.height << " at (" << ans.c.x << ", "
+                                  << ans.c.y << ") touching sources " << ans.source_a << " and " << ans.source_b;
+        } else {
+          const double h = -dot(ps.center[k], g);
+          const auto ans =
+              oracle::lowest_valid_position(s.domain, placed, c.offsets, g, h - 1e-7 * (1 + std::fabs(h)), lid);
+          EXPECT_FALSE(ans.found) << "polygon " << i << " (particle " << k << ") at height " << h
+                                  << ": a valid position lies lower, at " << ans.height << " (" << ans.c.x << ", "
+                                  << ans.c.y << ") touching sources " << ans.source_a << " and " << ans.source_b
+                                  << "; chosen (" << ps.center[k].x << ", " << ps.center[k].y << ")";
+        }
         placed.emplace_back(v.p, v.p + v.n);
+        links.push_back(pk.sources[k]);
         ++k;
       } else {
         const auto ans = oracle::lowest_valid_position(s.domain, placed, c.offsets, g, HUGE_VAL, lid);
@@ -92,4 +118,76 @@ TEST(Gravity, NoValidPositionIsLowerInLayersWithSmallerPolygonsLater) {
   const Scene s = parse_scene("{" + kBox + ", " + layers + ", \"method\": \"gravity\", \"seed\": 2}", "t", "");
   const Packing pk = pack(s.domain, s.params);
   check_against_oracle(s, pk);
+}
+
+TEST(Density, NoValidPositionScoresLessThanTheChosenOneInABox) {
+  for (int seed : {1, 2}) {
+    const Scene s = scene(kBox, seed, R"(, "method": "density")");
+    const Packing pk = pack(s.domain, s.params);
+    ASSERT_GT(pk.particles.count(), 12u);
+    check_against_oracle(s, pk);
+    EXPECT_TRUE(certified(s, pk));
+  }
+}
+
+TEST(Density, NoValidPositionScoresLessInAHoledConcaveDomain) {
+  const Scene s = scene(kHoledL, 3, R"(, "method": "density", "gravity": [1, -2])");
+  const Packing pk = pack(s.domain, s.params);
+  ASSERT_GT(pk.particles.count(), 10u);
+  check_against_oracle(s, pk);
+  EXPECT_TRUE(certified(s, pk));
+}
+
+TEST(Density, NoValidPositionScoresLessInLayers) {
+  const std::string layers = R"j("layers": [
+      {"height": 20, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 5}},
+      {"height": 20, "shapes": [{"type": "regular", "vertices": 7, "jitter": 5}], "size": {"fixed": 3.5}}])j";
+  const Scene s = parse_scene("{" + kBox + ", " + layers + ", \"method\": \"density\", \"seed\": 2}", "t", "");
+  const Packing pk = pack(s.domain, s.params);
+  check_against_oracle(s, pk);
+}
+
+// The incremental spaces, replayed over a packing's particles and sources, have the
+// cycles of the spaces rebuilt from scratch (areas to 1e-9 of the domain's).
+TEST(Spaces, IncrementalCyclesAreTheSpacesRebuiltFromScratch) {
+  for (const char* method : {"density", "gravity"})
+    for (const std::string& dom : {kBox, kHoledL}) {
+      const Scene s = scene(dom, 4, std::string(R"(, "method": ")") + method + "\"");
+      const Packing pk = pack(s.domain, s.params);
+      ASSERT_EQ(pk.sources.size(), pk.particles.count());
+      Vec2 lo, hi;
+      s.domain.bbox(lo, hi);
+      Incremental_spaces sp(0.5 * (lo + hi), norm(hi - lo));
+      std::vector<std::pair<int, int>> seg;  // wall segment -> (ring element, edge)
+      for (const Region& rg : s.domain.regions)
+        for (std::size_t h = 0; h <= rg.holes.size(); ++h) {
+          const Ring& r = h == 0 ? rg.outer : rg.holes[h - 1];
+          const int e = sp.add_ring(r);
+          for (std::size_t i = 0; i < r.size(); ++i) seg.push_back({e, static_cast<int>(i)});
+        }
+      std::vector<int> elem;
+      std::vector<std::vector<Vec2>> placed;
+      for (std::size_t k = 0; k < pk.particles.count(); ++k) {
+        const Poly_view v = pk.particles.poly(k);
+        auto at = [&](int src) { return src >= 0 ? std::pair<int, int>{elem[src], -1} : seg[-1 - src]; };
+        const auto [ea, wa] = at(pk.sources[k][0]);
+        const auto [eb, wb] = at(pk.sources[k][1]);
+        elem.push_back(sp.insert(v, ea, sp.touch(ea, wa, v), eb, sp.touch(eb, wb, v)));
+        placed.emplace_back(v.p, v.p + v.n);
+      }
+      std::vector<double> inc = sp.cycle_areas();
+      std::sort(inc.begin(), inc.end());
+      const std::vector<double> ref = oracle::space_cycle_areas(s.domain, placed, pk.sources);
+      ASSERT_EQ(inc.size(), ref.size()) << method;
+      double total = 0;
+      for (std::size_t i = 0; i < inc.size(); ++i) {
+        EXPECT_NEAR(inc[i], ref[i], 1e-9 * s.domain.area()) << method << " cycle " << i;
+        total += inc[i];
+      }
+      // Every boundary is walked once: the cycles sum to the void's area.
+      double solid = 0;
+      for (const auto& p : placed) solid += polygon_area({p.data(), static_cast<int>(p.size())});
+      EXPECT_NEAR(total, s.domain.area() - solid, 1e-9 * s.domain.area());
+      EXPECT_GT(inc.size(), pk.particles.count() / 2) << "each insertion should mostly cut a space in two";
+    }
 }

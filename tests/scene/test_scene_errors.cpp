@@ -63,13 +63,13 @@ TEST(SceneErrors, EachBadSceneNamesItsProblem) {
       {"negative width", scene_with(R"j({"type": "rectangle", "width": -1, "height": 1})j"), "domain.width: must be > 0"},
       {"hole index", scene_with(rect, R"j(, "initial_front": {"type": "hole", "hole": 3})j"), "initial_front.hole: polygon 0 has no hole 3"},
       {"holes with wkt", scene_with(R"j({"wkt": "POLYGON((0 0, 1 0, 1 1, 0 0))"})j", R"j(, "holes": ["(0 0, 1 0, 1 1, 0 0)"])j"), "holes: only allowed with a primitive domain"},
-      {"layers without gravity", "{\"domain\": " + rect + R"j(, "method": "open", "layers": [{"height": 5, "shapes": [{"type": "regular", "vertices": 5}], "size": {"fixed": 1}}]})j", "layers: only with method \"gravity\""},
+      {"layers without gravity", "{\"domain\": " + rect + R"j(, "method": "open", "layers": [{"height": 5, "shapes": [{"type": "regular", "vertices": 5}], "size": {"fixed": 1}}]})j", "layers: only with method \"gravity\" or \"density\""},
       {"layers and particles", scene_with(rect, R"j(, "method": "gravity", "layers": [{"height": 5, "shapes": [{"type": "regular", "vertices": 5}], "size": {"fixed": 1}}])j"), "particles: not with layers"},
       {"layer without height", "{\"domain\": " + rect + R"j(, "method": "gravity", "layers": [{"shapes": [{"type": "regular", "vertices": 5}], "size": {"fixed": 1}}]})j", "layers[0].height: missing required field"},
       {"layer unknown field", "{\"domain\": " + rect + R"j(, "method": "gravity", "layers": [{"height": 5, "hieght": 2, "shapes": [{"type": "regular", "vertices": 5}], "size": {"fixed": 1}}]})j", "layers[0].hieght: unknown field"},
       {"layer bad shape", "{\"domain\": " + rect + R"j(, "method": "gravity", "layers": [{"height": 5, "shapes": [{"type": "blob"}], "size": {"fixed": 1}}]})j", "layers[0].shapes[0].type: unknown shape"},
       {"confine without layers", scene_with(rect, R"j(, "method": "gravity", "confine": true)j"), "confine: only with layers"},
-      {"list_area with a front", scene_with(rect, R"j(, "list_area": 50)j"), "list_area: only with method \"gravity\""},
+      {"list_area with a front", scene_with(rect, R"j(, "list_area": 50)j"), "list_area: only with method \"gravity\" or \"density\""},
       {"superellipse concave", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "superellipse", "m": 0.5}], "size": {"fixed": 1}}})j", "exponent m must be >= 1"},
   };
   std::set<std::string> distinct;

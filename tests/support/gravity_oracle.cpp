@@ -56,6 +56,13 @@ void intersections(const std::vector<Pt>& l1, const std::vector<Pt>& l2, std::ve
 
 Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
                                      const std::vector<Vec2>& offsets, Vec2 g, double stop_above, double lid) {
+  return best_valid_position(
+      domain, particles, offsets, [g](Vec2 c, int, int) { return -dot(c, g); }, g, stop_above, lid);
+}
+
+Gravity_answer best_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
+                                   const std::vector<Vec2>& offsets, const Position_key& key, Vec2 g,
+                                   double stop_above, double lid) {
   // Sources: every boundary segment and every particle.
   std::vector<std::vector<Pt>> sources;
   for (const Region& rg : domain.regions) {
@@ -85,9 +92,12 @@ Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std
   Gravity_answer ans;
   ans.candidates = static_cast<long>(pts.size());
   auto height = [&](const Pt& p) { return -(CGAL::to_double(p.x()) * g.x + CGAL::to_double(p.y()) * g.y); };
+  std::vector<double> keys(pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    keys[i] = key({CGAL::to_double(pts[i].x()), CGAL::to_double(pts[i].y())}, from[i].first, from[i].second);
   std::vector<std::size_t> order(pts.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return height(pts[a]) < height(pts[b]); });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
 
   std::vector<Pwh> regions;
   for (const Region& rg : domain.regions) {
@@ -105,7 +115,7 @@ Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std
   }
   for (std::size_t idx : order) {
     const Pt& c = pts[idx];
-    if (height(c) > stop_above) break;
+    if (keys[idx] > stop_above) break;
     bool below_lid = true;
     for (const Vec2& o : offsets) below_lid = below_lid && height(Pt(c.x() + o.x, c.y() + o.y)) <= lid;
     if (!below_lid) continue;
@@ -131,7 +141,7 @@ Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std
     for (const Pwh& r : regions) outside.difference(r);
     if (!outside.is_empty()) continue;
     ans.found = true;
-    ans.height = height(c);
+    ans.height = keys[idx];
     ans.c = {CGAL::to_double(c.x()), CGAL::to_double(c.y())};
     ans.source_a = from[idx].first;
     ans.source_b = from[idx].second;

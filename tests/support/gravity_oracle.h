@@ -6,6 +6,7 @@
 // in the closed domain.
 #pragma once
 #include <cmath>
+#include <functional>
 #include <vector>
 
 #include "afpack/domain/domain.h"
@@ -28,5 +29,13 @@ struct Gravity_answer {
 Gravity_answer lowest_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
                                      const std::vector<Vec2>& offsets, Vec2 gravity, double stop_above,
                                      double lid = HUGE_VAL);
+
+/// The same search in the order of any key (the density heuristic's score): every
+/// touching point gets key(c, source_a, source_b), and the first valid one in key order
+/// up to stop_above is returned; `height` holds its key.
+using Position_key = std::function<double(Vec2 c, int source_a, int source_b)>;
+Gravity_answer best_valid_position(const Domain& domain, const std::vector<std::vector<Vec2>>& particles,
+                                   const std::vector<Vec2>& offsets, const Position_key& key, Vec2 gravity,
+                                   double stop_above, double lid = HUGE_VAL);
 
 }  // namespace afpack::oracle

@@ -1,6 +1,7 @@
 // The packer's public interface: parameters in, particles and statistics out. No CGAL
 // here; pack() dispatches once on the kernel mode into explicitly instantiated code.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -25,7 +26,7 @@ struct Pack_params {
   /// exact kernel: each placement is tried in interval arithmetic first, with the same
   /// result bit for bit (false: Epeck throughout; the tests' oracle for that claim).
   bool interval_first = true;
-  /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" heuristic.
+  /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" or "density" heuristic.
   std::string method = "closed";
   std::uint64_t seed = 1;
   long max_particles = 1000000;
@@ -115,7 +116,14 @@ struct Packing {
   Particle_set particles;
   Pack_stats stats;
   std::vector<std::pair<long, long>> front_length;  ///< (particles placed, front nodes) samples
+  /// Heuristics: per particle, the two sources it was placed touching: a particle id,
+  /// or -1 - s for wall segment s (Domain::segments() order).
+  std::vector<std::array<int, 2>> sources;
 };
+
+/// The methods pack() knows; the heuristics (Torres §4) pack a list, translation only.
+inline bool heuristic_method(const std::string& m) { return m == "gravity" || m == "density"; }
+inline bool known_method(const std::string& m) { return m == "closed" || m == "open" || heuristic_method(m); }
 
 /// Throws Input_error for parameters the domain cannot satisfy (e.g. an IB hole index
 /// that does not exist).

@@ -4,6 +4,13 @@
 //   gravity: the lowest centroid along `gravity`; ties (within 1e-9 of the domain's
 //            scale) go to the smallest coordinate across gravity, then to the first
 //            found in the search order below.
+//   density: the smallest score min(area h1, area h2), h1 and h2 the two spaces the
+//            polygon cuts its space into (Torres §4.2, "minimise the area generated"),
+//            from the spaces of the packing so far, kept incrementally
+//            (Incremental_spaces: O(log n) per score); ties go to the lower centroid,
+//            then across gravity, then to the first found. Every active source is
+//            visited (there is no order in which the score could stop the search);
+//            the candidates are validated in score order and the first valid one wins.
 // A strategy over the placement engine: the candidates are the intersection points of
 // the two sources' loci (Alg. 1-2, locus_intersections), validated and certified by
 // the engine's certify() like every front placement.
@@ -35,6 +42,7 @@
 
 #include "../engine/engine_impl.h"
 #include "afpack/geometry/locus.h"
+#include "afpack/packing/incremental_spaces.h"
 #include "afpack/stats/empty_disc.h"
 
 namespace afpack::detail {
@@ -49,7 +57,10 @@ class Heuristic_packer : Placement_engine<K> {
       E::m_grid, E::m_dom_mag, E::m_rmax;
 
  public:
-  Heuristic_packer(const Domain& dom, const Pack_params& p) : E(dom, p) { this->m_repair_wall_rounding = true; }
+  Heuristic_packer(const Domain& dom, const Pack_params& p)
+      : E(dom, p), m_density(p.method == "density"), m_spaces(Vec2{}, 1) {
+    this->m_repair_wall_rounding = true;
+  }
   Packing run();
 
  private:
@@ -78,11 +89,13 @@ class Heuristic_packer : Placement_engine<K> {
   /// the heap is at or above it).
   void settle(double bound, Polygon_entry& q);
   struct Point_entry {
+    double score;  // density; 0 for gravity
     double h, t;
     long seq;
     Vec2 c;
     int a, b;
     bool operator<(const Point_entry& o) const {  // std::priority_queue: a max-heap
+      if (score != o.score) return score > o.score;
       if (h != o.h) return h > o.h;
       if (t != o.t) return t > o.t;
       return seq > o.seq;
@@ -109,6 +122,11 @@ class Heuristic_packer : Placement_engine<K> {
   double room_floor(int sid);
   void add_source(int sid);
   void mark_dirty_near(Vec2 c, double r);
+  // Density: the spaces element and edge (a ring's wall) of source el.
+  std::pair<int, int> space_of(int el) const {
+    return el >= 0 ? std::pair<int, int>{m_part_elem[el], -1} : m_seg_elem[wall_of(el)];
+  }
+  double density_score(const Candidate& cand, Vec2 c, int el_a, int el_b);
 
   std::vector<Chunk> m_chunks;
   std::vector<int> m_seg_active;  // per segment: active chunks
@@ -136,6 +154,13 @@ class Heuristic_packer : Placement_engine<K> {
   std::unique_ptr<Clearance_field> m_field;
   double m_inradius_min = 0;  // of the polygons still to come
   double m_reach = 0;         // the largest circumradius still to come
+  // Density.
+  const bool m_density;
+  Incremental_spaces m_spaces;
+  std::vector<int> m_part_elem;                 // per particle: its spaces element
+  std::vector<std::pair<int, int>> m_seg_elem;  // per wall segment: (ring element, edge)
+  std::vector<Vec2> m_qtmp;
+  double m_no_cut = 0;
 };
 
 template <class K>
@@ -175,7 +200,8 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
     if ((el_a >= 0 && h < m_pkey[el_a]) || (el_b >= 0 && h < m_pkey[el_b])) continue;
     // A centroid on or behind a wall it touches is outside (a valid one is an inradius in).
     if (behind(el_a, c) || behind(el_b, c)) continue;
-    m_heap.push({h, across(c), m_seq++, c, el_a, el_b});
+    const double score = m_density ? density_score(q.cand, c, el_a, el_b) : 0.0;
+    m_heap.push({score, h, across(c), m_seq++, c, el_a, el_b});
   }
 }
 
@@ -185,8 +211,9 @@ void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
   while (!m_heap.empty() && m_heap.top().h < bound) {
     const Point_entry e = m_heap.top();
     m_heap.pop();
-    // Popped in height order: past the first valid point's tie band nothing can win.
-    if (m_has_best && e.h > m_best_h + m_tie) {
+    // Popped in height order: past the first valid point's tie band nothing can win
+    // (density: in score order, the first valid point wins).
+    if (m_has_best && (m_density || e.h > m_best_h + m_tie)) {
       m_heap = {};
       return;
     }
@@ -207,6 +234,15 @@ void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
     }
     if (q.cand.size != size0) q.cand.resize(size0);  // a repair may have shrunk it
   }
+}
+
+template <class K>
+double Heuristic_packer<K>::density_score(const Candidate& cand, Vec2 c, int el_a, int el_b) {
+  instance(cand, c, m_qtmp);
+  const Poly_view v{m_qtmp.data(), (int)m_qtmp.size()};
+  const auto [ea, wa] = space_of(el_a);
+  const auto [eb, wb] = space_of(el_b);
+  return m_spaces.score(v, ea, m_spaces.touch(ea, wa, v), eb, m_spaces.touch(eb, wb, v), m_no_cut);
 }
 
 template <class K>
@@ -285,7 +321,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
         key = f;
       }
     }
-    settle(it->first, q);  // every source from here on has a key >= this one
+    if (!m_density) settle(it->first, q);  // every source from here on has a key >= this one
     if (m_has_best && key > m_best_h + m_tie) continue;
     ++m_out.stats.sources_visited;
 
@@ -332,6 +368,14 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   q.cand.resize(m_best_size);
   instance(q.cand, m_best_c, m_tmp);
   const bool fitted = m_best_a <= -10 || m_best_b <= -10;
+  if (m_density) {  // link the polygon to its two sources (Torres §3.3)
+    const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    const auto [ea, wa] = space_of(m_best_a);
+    const auto [eb, wb] = space_of(m_best_b);
+    m_part_elem.push_back(m_spaces.insert(v, ea, m_spaces.touch(ea, wa, v), eb, m_spaces.touch(eb, wb, v)));
+  }
+  m_out.sources.push_back({m_best_a <= -10 ? -1 - wall_of(m_best_a) : m_best_a,
+                           m_best_b <= -10 ? -1 - wall_of(m_best_b) : m_best_b});
   accept(q.cand, m_best_c, fitted);
   const int id = static_cast<int>(ps.count()) - 1;
   double lowest = HUGE_VAL;
@@ -375,6 +419,16 @@ Packing Heuristic_packer<K>::run() {
   m_seg_chunk.push_back(static_cast<int>(m_chunks.size()));
   for (std::size_t k = 0; k < m_chunks.size(); ++k) add_source(-1 - static_cast<int>(k));
   m_field = std::make_unique<Clearance_field>(*m_loc, 2 * rmax);
+  if (m_density) {  // the rings in Domain::segments() order
+    m_spaces = Incremental_spaces(0.5 * (lo + hi), norm(hi - lo));
+    m_no_cut = m_dom.area();
+    for (const Region& rg : m_dom.regions)
+      for (std::size_t k = 0; k <= rg.holes.size(); ++k) {
+        const Ring& r = k == 0 ? rg.outer : rg.holes[k - 1];
+        const int e = m_spaces.add_ring(r);
+        for (std::size_t i = 0; i < r.size(); ++i) m_seg_elem.push_back({e, static_cast<int>(i)});
+      }
+  }
 
   double lid = h0;
   // The lists, one per layer: drawn until their area reaches the layer's share of the
