@@ -1,8 +1,9 @@
-// Torres et al.'s experiments (seed 001, §5) with afpack's gravity heuristic and, for
-// comparison, afpack's open form: efficiency (packed area / container area) over seeds,
-// time, discarded polygons. Run by hand:
+// Torres et al.'s experiments (seed 001, §5) with afpack's gravity and density heuristics
+// and, for comparison, afpack's open form: efficiency (packed area / container area) over
+// seeds, time, discarded polygons. Run by hand:
 //   bench_torres [--seeds N] [--sizes 100,150,200,300] [--experiments 5vs,5-7v,...]
-//   bench_torres --scaling 1000 10000 100000     (gravity, 5vs pentagons R = 10)
+//                [--methods gravity,density,open]
+//   bench_torres [--method gravity|density] --scaling 1000 10000 100000   (5vs pentagons R = 10)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -48,7 +49,7 @@ std::string scene_text(const Experiment& e, double w, const std::string& method,
   std::ostringstream s;
   s << R"({"domain": {"type": "rectangle", "width": )" << w << R"(, "height": )" << w << "}, ";
   if (e.shapes.empty()) {
-    if (method != "gravity") {  // the open form packs both layers' shapes as one mix
+    if (method == "open") {  // the open form packs both layers' shapes as one mix
       s << R"("particles": {"shapes": [)" << e.layer1 << ", " << e.layer2 << "]}, ";
     } else {
       s << R"("layers": [{"height": )" << w / 2 << R"(, "shapes": [)" << e.layer1 << R"(]}, {"height": )" << w / 2
@@ -83,7 +84,8 @@ std::vector<std::string> split(const char* s) {
   return out;
 }
 
-int scaling(int argc, char** argv, int first) {
+int scaling(int argc, char** argv, int first, const std::string& method) {
+  std::printf("%s heuristic\n", method.c_str());
   std::printf("| polygons placed | container side | time (s) | us / polygon | efficiency | discarded | time / previous |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
   double prev = 0;
@@ -91,7 +93,7 @@ int scaling(int argc, char** argv, int first) {
     const double n = std::atof(argv[i]);
     // Pentagons R = 10 (area 237.8) at about 0.8: the side that holds n of them.
     const double w = std::sqrt(n * 237.76 / 0.8);
-    const Run r = run(scene_text(experiments()[0], std::round(w), "gravity", 1));
+    const Run r = run(scene_text(experiments()[0], std::round(w), method, 1));
     std::printf("| %ld | %.0f | %.2f | %.1f | %.4f | %ld | %s |\n", r.placed, std::round(w), r.time_s,
                 1e6 * r.time_s / std::max<long>(1, r.list), r.efficiency, r.discarded,
                 prev > 0 ? (std::to_string(r.time_s / prev).substr(0, 5) + "x").c_str() : "");
@@ -105,14 +107,19 @@ int scaling(int argc, char** argv, int first) {
 
 int main(int argc, char** argv) {
   int seeds = 10;
-  std::vector<std::string> sizes = {"100", "150", "200", "300"}, names;
+  std::vector<std::string> sizes = {"100", "150", "200", "300"}, names, methods = {"gravity", "density", "open"};
+  std::string scaling_method = "gravity";
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--scaling")) return scaling(argc, argv, i + 1);
-    if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--scaling")) return scaling(argc, argv, i + 1, scaling_method);
+    if (!std::strcmp(argv[i], "--method") && i + 1 < argc) scaling_method = argv[++i];
+    else if (!std::strcmp(argv[i], "--methods") && i + 1 < argc) methods = split(argv[++i]);
+    else if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = split(argv[++i]);
     else if (!std::strcmp(argv[i], "--experiments") && i + 1 < argc) names = split(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: bench_torres [--seeds N] [--sizes 100,150] [--experiments 5vs,5-7v] | --scaling N...\n");
+      std::fprintf(stderr,
+                   "usage: bench_torres [--seeds N] [--sizes 100,150] [--experiments 5vs,5-7v] [--methods gravity,density,open]\n"
+                   "       bench_torres [--method gravity|density] --scaling N...\n");
       return 2;
     }
   }
@@ -121,17 +128,18 @@ int main(int argc, char** argv) {
   for (const Experiment& e : experiments()) {
     if (!names.empty() && std::find(names.begin(), names.end(), e.name) == names.end()) continue;
     for (const std::string& ws : sizes)
-      for (const char* method : {"gravity", "open"}) {
+      for (const std::string& method : methods) {
         double sum = 0, lo = HUGE_VAL, hi = 0, t = 0, disc = 0, list = 0;
         for (int s = 1; s <= seeds; ++s) {
           const Run r = run(scene_text(e, std::atof(ws.c_str()), method, s));
           sum += r.efficiency, lo = std::min(lo, r.efficiency), hi = std::max(hi, r.efficiency);
           t += r.time_s, disc += static_cast<double>(r.discarded), list += static_cast<double>(r.list);
         }
-        std::printf("| %s | %s | %s | %.3f | %.3f | %.3f | %.1f | %s | %s |\n", e.name.c_str(), ws.c_str(), method,
-                    sum / seeds, lo, hi, 1e3 * t / seeds,
-                    std::strcmp(method, "gravity") ? "-" : std::to_string(std::lround(disc / seeds)).c_str(),
-                    std::strcmp(method, "gravity") ? "-" : std::to_string(std::lround(list / seeds)).c_str());
+        const bool heur = method != "open";
+        std::printf("| %s | %s | %s | %.3f | %.3f | %.3f | %.1f | %s | %s |\n", e.name.c_str(), ws.c_str(),
+                    method.c_str(), sum / seeds, lo, hi, 1e3 * t / seeds,
+                    heur ? std::to_string(std::lround(disc / seeds)).c_str() : "-",
+                    heur ? std::to_string(std::lround(list / seeds)).c_str() : "-");
         std::fflush(stdout);
       }
   }

@@ -264,9 +264,10 @@ std::string human_summary(const nlohmann::ordered_json& r, const std::string& di
                           bool room_left) {
   char b[512];
   std::string s;
-  std::snprintf(b, sizeof b, "afpack: %ld particles, density %.4f, in %.2f s (%s form, %s kernel, seed %llu)\n",
-                r["particles"].get<long>(), r["density"].get<double>(), r["time_s"].get<double>(),
-                r["method"].get<std::string>().c_str(), r["kernel"].get<std::string>().c_str(),
+  const std::string method = r["method"].get<std::string>();
+  std::snprintf(b, sizeof b, "afpack: %ld particles, density %.4f, in %.2f s (%s %s, %s kernel, seed %llu)\n",
+                r["particles"].get<long>(), r["density"].get<double>(), r["time_s"].get<double>(), method.c_str(),
+                heuristic_method(method) ? "heuristic" : "form", r["kernel"].get<std::string>().c_str(),
                 static_cast<unsigned long long>(r["seed"].get<std::uint64_t>()));
   s += b;
   std::snprintf(b, sizeof b, "  certified: %s (exact check of the written files: %ld overlapping pairs, %ld outside, %.2f s)\n",
@@ -462,7 +463,12 @@ int cmd_pack(int argc, char** argv) {
   if (room_left)
     std::cerr << "afpack: warning: room is left: an empty disc of radius " << vr.led_radius << " at ("
               << vr.led_centre.x << ", " << vr.led_centre.y << ") holds a particle of the smallest size ("
-              << rmin << ")" << (limit ? "; the packing stopped at max_particles" : "") << "\n";
+              << rmin << ")"
+              << (limit ? "; the packing stopped at max_particles"
+                  : heuristic_method(sc.params.method)
+                      ? "; the heuristic's list is used up (each polygon is tried once, as in Torres)"
+                      : "")
+              << "\n";
   r["front_length"] = pk.front_length;  // [particles placed, front nodes] samples
   r["time_s"] = st.time_s;
   r["verify_time_s"] = vr.time_s;

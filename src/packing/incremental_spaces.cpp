@@ -22,12 +22,16 @@ std::pair<double, Vec2> nearest_on_edge(const std::vector<Vec2>& a, int i, Vec2 
 
 }  // namespace
 
-Incremental_spaces::Element Incremental_spaces::walk_of(const Vec2* v, int n, bool reverse) const {
-  Element e;
+void Incremental_spaces::walk_into(const Vec2* v, int n, bool reverse, Element& e) const {
   e.v.resize(n);
   for (int i = 0; i < n; ++i) e.v[i] = v[reverse ? n - 1 - i : i] - m_origin;
   e.pre.assign(n + 1, 0.0);
   for (int k = 0; k < n; ++k) e.pre[k + 1] = e.pre[k] + cross(e.v[k], e.v[(k + 1) % n]);
+}
+
+Incremental_spaces::Element Incremental_spaces::walk_of(const Vec2* v, int n, bool reverse) const {
+  Element e;
+  walk_into(v, n, reverse, e);
   return e;
 }
 
@@ -61,7 +65,8 @@ double Incremental_spaces::arc_value(const Element& e, double s0, Vec2 p0, doubl
 
 Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, Poly_view q) const {
   const std::vector<Vec2>& a = m_elems[e].v;
-  const std::vector<Vec2> w = walk_of(q.p, q.n, true).v;  // clockwise
+  walk_into(q.p, q.n, true, m_q);  // clockwise
+  const std::vector<Vec2>& w = m_q.v;
   const int na = static_cast<int>(a.size());
   const int e0 = edge >= 0 ? edge : 0, e1 = edge >= 0 ? edge + 1 : na;
   Touch best;
@@ -154,7 +159,8 @@ int Incremental_spaces::insert(Poly_view q, int ea, const Touch& ta, int eb, con
 
 double Incremental_spaces::score(Poly_view q, int ea, const Touch& ta, int eb, const Touch& tb,
                                  double no_cut) const {
-  const Element w = walk_of(q.p, q.n, true);
+  walk_into(q.p, q.n, true, m_q);
+  const Element& w = m_q;
   const double q_ab = arc_value(w, ta.s_q, ta.p_q, tb.s_q, tb.p_q, false);  // q's arc from a to b
   const double q_ba = arc_value(w, tb.s_q, tb.p_q, ta.s_q, ta.p_q, false);
   const int ua = arc_at(ea, ta.s_elem), ub = arc_at(eb, tb.s_elem);
@@ -203,6 +209,14 @@ double Incremental_spaces::score(Poly_view q, int ea, const Touch& ta, int eb, c
   for (double c : {c1, c2})
     if (c > -tol) best = std::min(best, std::max(0.0, 0.5 * c));
   return best < HUGE_VAL ? best : no_cut;
+}
+
+double Incremental_spaces::largest_adjacent(int e) const {
+  const Element& el = m_elems[e];
+  double best = 0;
+  if (el.loop >= 0) return std::max(0.0, 0.5 * m_arcs[root(el.loop)].sum);
+  for (const auto& [key, u] : el.arcs) best = std::max(best, 0.5 * m_arcs[root(u)].sum);
+  return best;
 }
 
 std::vector<double> Incremental_spaces::cycle_areas() const {

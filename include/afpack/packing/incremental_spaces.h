@@ -55,6 +55,8 @@ class Incremental_spaces {
   /// to touch both) are one link.
   int insert(Poly_view q, int ea, const Touch& ta, int eb, const Touch& tb);
 
+  /// The largest area of the spaces element e faces (0 if it faces none).
+  double largest_adjacent(int e) const;
   /// Every cycle's area (spaces positive, untouched obstacle outlines negative), in
   /// element then arc order: for the tests.
   std::vector<double> cycle_areas() const;
@@ -81,6 +83,7 @@ class Incremental_spaces {
   };
 
   Element walk_of(const Vec2* v, int n, bool reverse) const;  // about the origin, with prefix sums
+  void walk_into(const Vec2* v, int n, bool reverse, Element& e) const;
   int add_element(Element e);
   bool one_point(int ea, const Touch& ta, int eb, const Touch& tb) const {
     return ea == eb && norm(ta.p_elem - tb.p_elem) <= m_same;
@@ -107,6 +110,7 @@ class Incremental_spaces {
   std::vector<Element> m_elems;
   std::vector<Arc> m_arcs;
   std::uint32_t m_seq = 0;
+  mutable Element m_q;  // the polygon being scored (scratch, no allocation per call)
   std::uint64_t m_rng = 0x9E3779B97F4A7C15ull;
 };
 

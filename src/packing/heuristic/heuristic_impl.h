@@ -154,6 +154,7 @@ class Heuristic_packer : Placement_engine<K> {
   std::unique_ptr<Clearance_field> m_field;
   double m_inradius_min = 0;  // of the polygons still to come
   double m_reach = 0;         // the largest circumradius still to come
+  double m_area_min = 0;      // the smallest area still to come
   // Density.
   const bool m_density;
   Incremental_spaces m_spaces;
@@ -321,6 +322,13 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
         key = f;
       }
     }
+    // Density: a particle whose spaces are all smaller than any polygon to come is
+    // retired (Torres's test; sound, as spaces only shrink).
+    if (m_density && sid >= 0 && m_spaces.largest_adjacent(m_part_elem[sid]) < m_area_min) {
+      if (key_of(sid) == it->first) rekey.push_back({sid, it->first});  // else queued for rekeying above
+      key_of(sid) = HUGE_VAL;
+      continue;
+    }
     if (!m_density) settle(it->first, q);  // every source from here on has a key >= this one
     if (m_has_best && key > m_best_h + m_tie) continue;
     ++m_out.stats.sources_visited;
@@ -438,7 +446,7 @@ Packing Heuristic_packer<K>::run() {
   // must hold for every later layer's polygons too.
   const bool layered = !m_p.layers.empty();
   std::vector<std::size_t> length(layers.size());
-  std::vector<float> inr_suffix, reach_suffix;
+  std::vector<float> inr_suffix, reach_suffix, area_suffix;
   {
     double top = lid;
     for (std::size_t li = 0; li < layers.size(); ++li) {
@@ -452,12 +460,14 @@ Packing Heuristic_packer<K>::run() {
         src.next(c);
         area += polygon_area(c.view());
         inr_suffix.push_back(static_cast<float>(inradius_about_origin(c.view())));
+        area_suffix.push_back(static_cast<float>(polygon_area(c.view())));
         reach_suffix.push_back(static_cast<float>(c.radius));
         ++length[li];
       }
     }
     for (std::size_t i = inr_suffix.size(); i-- > 1;) {
       inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
+      area_suffix[i - 1] = std::min(area_suffix[i - 1], area_suffix[i]);
       reach_suffix[i - 1] = std::max(reach_suffix[i - 1], reach_suffix[i]);
     }
   }
@@ -482,6 +492,7 @@ Packing Heuristic_packer<K>::run() {
       q.diameter = 2 * q.cand.radius;
       // Rounded down to float: still a lower bound (inradius) / raised (reach).
       m_inradius_min = std::nextafter(inr_suffix[next], 0.0f);
+      m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
       if (!place_one(q)) ++m_out.stats.discarded;
     }
