@@ -228,11 +228,13 @@ TEST(SeedSweep, FrontDeathScenesMatchTheOtherForm) {
       }
 }
 
+namespace {
+
 // Random scenes from our own generator: circles, stars and polygons, with C-shaped,
 // polygonal or circular holes; regular, rectangular (aspect <= 4) and random convex
-// shapes; size ratios up to 5. Certified, and no room left.
-TEST(RandomScenes, CertifiedAndComplete) {
-  Rng rng(2026);
+// shapes; size ratios up to 5. Scene t of the sequence drawn from rng, packed by `method`
+// ("": the closed and open forms in turn), with the extra scene keys `extra`.
+std::string random_scene(Rng& rng, int t, const std::string& method = "", const std::string& extra = "") {
   auto num = [](double v) {
     char b[32];
     std::snprintf(b, sizeof b, "%.6f", v);
@@ -243,49 +245,59 @@ TEST(RandomScenes, CertifiedAndComplete) {
     for (std::size_t i = 0; i <= p.size(); ++i) s += (i ? ", " : "") + num(p[i % p.size()].x) + " " + num(p[i % p.size()].y);
     return s + ")";
   };
+  const double R = 12 + 10 * rng.uniform01();
+  std::string outer, hole;  // WKT rings
+  const int kind = t % 3;
+  {
+    std::vector<Vec2> p;
+    const int n = kind == 0 ? 48 : (kind == 1 ? 10 : 7);  // circle, star or polygon
+    for (int i = 0; i < n; ++i) {
+      const double a = 2 * M_PI * i / n;
+      const double rr = kind == 0 ? R : (kind == 1 ? (i % 2 ? 0.6 * R : R) : R * (0.8 + 0.2 * rng.uniform01()));
+      p.push_back({rr * std::cos(a), rr * std::sin(a)});
+    }
+    outer = ring(p);
+  }
+  const int hk = (t / 3) % 4;  // none, C-shaped, polygonal, circular
+  std::vector<Vec2> h;
+  if (hk == 1) {
+    const double r0 = 0.15 * R, r1 = 0.15 * R + 2.5, rot = 360 * rng.uniform01();
+    for (int i = 0; i < 16; ++i) {
+      const double a = (rot + 30 + 300.0 * i / 15) * M_PI / 180;
+      h.push_back({r1 * std::cos(a), r1 * std::sin(a)});
+    }
+    for (int i = 0; i < 16; ++i) {
+      const double a = (rot + 330 - 300.0 * i / 15) * M_PI / 180;
+      h.push_back({r0 * std::cos(a), r0 * std::sin(a)});
+    }
+  } else if (hk == 2) {
+    h = {{-0.2 * R, -0.1 * R}, {0.2 * R, -0.15 * R}, {0.1 * R, 0.2 * R}};
+  } else if (hk == 3) {
+    for (int i = 0; i < 24; ++i) h.push_back({0.2 * R * std::cos(2 * M_PI * i / 24), 0.2 * R * std::sin(2 * M_PI * i / 24)});
+  }
+  if (!h.empty()) hole = ", " + ring(h);
+  const std::string dom = "{\"wkt\": \"POLYGON(" + outer + hole + ")\"}";
+  const double smin = 0.5 + 0.5 * rng.uniform01(), ratio = 1 + 4 * rng.uniform01();
+  const int sk = t % 4;
+  const std::string shape = sk == 0   ? R"({"type": "regular", "vertices": )" + std::to_string(3 + t % 6) + "}"
+                            : sk == 1 ? R"({"type": "rectangle", "aspect": )" + num(1 + 3 * rng.uniform01()) + "}"
+                            : sk == 2 ? R"({"type": "random_convex", "min_vertices": 4, "max_vertices": 9})"
+                                      : R"({"type": "regular", "vertices": 6, "fraction": 0.5}, {"type": "rectangle", "aspect": 2, "fraction": 0.5})";
+  std::string text = "{\"domain\": " + dom +
+                     ", \"particles\": {\"shapes\": [" + shape + "], \"size\": {\"distribution\": \"uniform\", \"min\": " +
+                     num(smin) + ", \"max\": " + num(smin * ratio) + "}}, \"method\": \"" +
+                     (method.empty() ? (t % 2 ? "open" : "closed") : method) + "\", \"seed\": " + std::to_string(t + 1) +
+                     extra + "}";
+  return text;
+}
+
+}  // namespace
+
+// The random scenes, both forms: certified, and no room left.
+TEST(RandomScenes, CertifiedAndComplete) {
+  Rng rng(2026);
   for (int t = 0; t < 24; ++t) {
-    const double R = 12 + 10 * rng.uniform01();
-    std::string outer, hole;  // WKT rings
-    const int kind = t % 3;
-    {
-      std::vector<Vec2> p;
-      const int n = kind == 0 ? 48 : (kind == 1 ? 10 : 7);  // circle, star or polygon
-      for (int i = 0; i < n; ++i) {
-        const double a = 2 * M_PI * i / n;
-        const double rr = kind == 0 ? R : (kind == 1 ? (i % 2 ? 0.6 * R : R) : R * (0.8 + 0.2 * rng.uniform01()));
-        p.push_back({rr * std::cos(a), rr * std::sin(a)});
-      }
-      outer = ring(p);
-    }
-    const int hk = (t / 3) % 4;  // none, C-shaped, polygonal, circular
-    std::vector<Vec2> h;
-    if (hk == 1) {
-      const double r0 = 0.15 * R, r1 = 0.15 * R + 2.5, rot = 360 * rng.uniform01();
-      for (int i = 0; i < 16; ++i) {
-        const double a = (rot + 30 + 300.0 * i / 15) * M_PI / 180;
-        h.push_back({r1 * std::cos(a), r1 * std::sin(a)});
-      }
-      for (int i = 0; i < 16; ++i) {
-        const double a = (rot + 330 - 300.0 * i / 15) * M_PI / 180;
-        h.push_back({r0 * std::cos(a), r0 * std::sin(a)});
-      }
-    } else if (hk == 2) {
-      h = {{-0.2 * R, -0.1 * R}, {0.2 * R, -0.15 * R}, {0.1 * R, 0.2 * R}};
-    } else if (hk == 3) {
-      for (int i = 0; i < 24; ++i) h.push_back({0.2 * R * std::cos(2 * M_PI * i / 24), 0.2 * R * std::sin(2 * M_PI * i / 24)});
-    }
-    if (!h.empty()) hole = ", " + ring(h);
-    const std::string dom = "{\"wkt\": \"POLYGON(" + outer + hole + ")\"}";
-    const double smin = 0.5 + 0.5 * rng.uniform01(), ratio = 1 + 4 * rng.uniform01();
-    const int sk = t % 4;
-    const std::string shape = sk == 0   ? R"({"type": "regular", "vertices": )" + std::to_string(3 + t % 6) + "}"
-                              : sk == 1 ? R"({"type": "rectangle", "aspect": )" + num(1 + 3 * rng.uniform01()) + "}"
-                              : sk == 2 ? R"({"type": "random_convex", "min_vertices": 4, "max_vertices": 9})"
-                                        : R"({"type": "regular", "vertices": 6, "fraction": 0.5}, {"type": "rectangle", "aspect": 2, "fraction": 0.5})";
-    std::string text = "{\"domain\": " + dom +
-                       ", \"particles\": {\"shapes\": [" + shape + "], \"size\": {\"distribution\": \"uniform\", \"min\": " +
-                       num(smin) + ", \"max\": " + num(smin * ratio) + "}}, \"method\": \"" +
-                       (t % 2 ? "open" : "closed") + "\", \"seed\": " + std::to_string(t + 1) + "}";
+    const std::string text = random_scene(rng, t);
     const Scene s = parse_scene(text, "random scene " + std::to_string(t), ".");
     const Packing p = pack(s.domain, s.params);
     const Verify_report r = verify(s, p);
@@ -298,6 +310,26 @@ TEST(RandomScenes, CertifiedAndComplete) {
     for (std::size_t j = 0; j < p.particles.count(); ++j) a += polygon_area(p.particles.poly(j));
     std::printf("scene %2d: %5zu particles, density %.3f, reseeds %3ld, led/rmin %.3f\n", t, p.particles.count(),
                 a / s.domain.area(), p.stats.reseeds, r.led_radius / rmin);
+  }
+}
+
+// Torres's heuristics on the same kind of scenes (lists of at most 150 polygons, random
+// orientations kept, translation only): certified, two sources recorded per particle,
+// every list polygon placed or discarded, and something placed.
+TEST(RandomScenes, HeuristicsCertified) {
+  Rng rng(4711);
+  for (int t = 0; t < 16; ++t) {
+    const std::string method = t % 2 ? "density" : "gravity";
+    const std::string text = random_scene(rng, t, method, ", \"max_particles\": 150");
+    const Scene s = parse_scene(text, "random scene " + std::to_string(t), ".");
+    const Packing p = pack(s.domain, s.params);
+    const Verify_report r = verify(s, p);
+    ASSERT_TRUE(r.certified()) << text << r.to_json();
+    ASSERT_EQ(p.sources.size(), p.particles.count()) << text;
+    EXPECT_GT(p.particles.count(), 0u) << text;
+    EXPECT_EQ(p.stats.list_polygons, static_cast<long>(p.particles.count()) + p.stats.discarded) << text;
+    std::printf("%s scene %2d: %4zu particles, %4ld discarded\n", method.c_str(), t, p.particles.count(),
+                p.stats.discarded);
   }
 }
 
