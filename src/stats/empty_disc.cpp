@@ -308,8 +308,15 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance, long m
   return r;
 }
 
+bool Room_witness::holds(const Clearance_field& f, double threshold) const {
+  if (half < 0) return false;
+  double g;
+  int j = -1;
+  return !(f.cell_bound(centre, half, threshold - half * std::sqrt(2.0) * (1 + 1e-15), g, j) < threshold);
+}
+
 double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
-                   long* evaluations) {
+                   long* evaluations, Room_witness* witness) {
   const double spread = std::fabs(down.x) + std::fabs(down.y);
   auto low = [&](const Cell& c) { return -dot(c.c, down) - c.half * spread; };
   auto later = [&](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
@@ -332,6 +339,7 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
     if (cell.upper() < threshold) continue;
     if (cell.half <= resolution) {
       result = low(cell);
+      if (witness) *witness = {cell.c, cell.half};
       break;
     }
     const double h = 0.5 * cell.half;

@@ -101,6 +101,7 @@ struct Pack_stats {
   long reseeds = 0;             ///< completeness pass: new fronts started where room was left
   long room_sweeps = 0;         ///< completeness pass (heuristics: deactivation tests): searches for room
   long room_evaluations = 0;    ///< clearance evaluations of those searches
+  long room_reuses = 0;         ///< heuristics: room floors kept, their witness cell still holding
   double room_time_s = 0;       ///< time in those searches (part of time_s)
   bool room_left = false;       ///< the pass gave up with room left (should never happen)
   bool time_limited = false;    ///< stopped by Pack_params::time_limit_s

@@ -105,8 +105,15 @@ std::vector<Room> find_room(const Clearance_field& g, double threshold, long* ev
 /// square cells by their lowest corner: cells whose bound of g is below the threshold
 /// are pruned (sound), and the first cell left with half side <= resolution gives the
 /// bound (its lowest corner). g only falls as particles are added, so the bound only
-/// rises: a stale one stays a lower bound.
+/// rises: a stale one stays a lower bound. `witness` (optional) receives that cell.
+/// While the witness cell still passes (Room_witness::holds), every cell the search
+/// pruned stays pruned and it would return the same bound again.
+struct Room_witness {
+  Vec2 centre;
+  double half = -1;  ///< < 0: none (no room)
+  bool holds(const Clearance_field& g, double threshold) const;
+};
 double lowest_room(const Clearance_field& g, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
-                   long* evaluations = nullptr);
+                   long* evaluations = nullptr, Room_witness* witness = nullptr);
 
 }  // namespace afpack

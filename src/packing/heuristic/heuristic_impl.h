@@ -65,12 +65,19 @@ class Heuristic_packer : Placement_engine<K> {
 
  private:
   // Source ids: a particle id (>= 0) or -1 - k for wall chunk k.
+  // A source's last room test: while its witness cell holds, with the same threshold
+  // and reach, a new test would return the same floor (lowest_room).
+  struct Room_memo {
+    Room_witness cell;
+    double threshold = -1, reach = -1, floor = 0;
+  };
   struct Chunk {
     int seg;
     Vec2 a, b;
     double key;
     bool active = true;
     char dirty = 1;  // a particle was placed near it since its last room test
+    Room_memo memo;
   };
   double height(Vec2 p) const { return -dot(p, m_p.gravity); }
   double across(Vec2 p) const { return dot(p, Vec2{-m_p.gravity.y, m_p.gravity.x}); }
@@ -133,6 +140,7 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
   std::vector<double> m_pkey;
   std::vector<char> m_pactive, m_pdirty;
+  std::vector<Room_memo> m_pmemo;
   std::set<std::pair<double, int>> m_queue;  // active sources by (key, id)
   // Per polygon: loci cache (stamp per element), visited sources, evaluated pairs.
   unsigned m_stamp = 0;
@@ -288,12 +296,19 @@ double Heuristic_packer<K>::room_floor(int sid) {
     hi = {std::max(ch.a.x, ch.b.x), std::max(ch.a.y, ch.b.y)};
   }
   const double r = m_reach * (1 + 1e-9);
-  ++m_out.stats.room_sweeps;
   // The threshold a little below the smallest inradius, so that the rounding of g
   // never prunes a valid centroid; the floor a tie band lower for the same reason.
-  const double f = lowest_room(*m_field, m_inradius_min * (1 - 1e-9), lo - Vec2{r, r}, hi + Vec2{r, r},
-                               m_p.gravity, tol::room_floor_resolution * m_inradius_min,
-                               &m_out.stats.room_evaluations);
+  const double threshold = m_inradius_min * (1 - 1e-9);
+  Room_memo& memo = sid >= 0 ? m_pmemo[sid] : m_chunks[-1 - sid].memo;
+  if (memo.threshold == threshold && memo.reach == m_reach && memo.cell.holds(*m_field, threshold)) {
+    ++m_out.stats.room_reuses;
+    ++m_out.stats.room_evaluations;
+    return memo.floor;
+  }
+  ++m_out.stats.room_sweeps;
+  const double f = lowest_room(*m_field, threshold, lo - Vec2{r, r}, hi + Vec2{r, r}, m_p.gravity,
+                               tol::room_floor_resolution * m_inradius_min, &m_out.stats.room_evaluations, &memo.cell);
+  memo.threshold = threshold, memo.reach = m_reach, memo.floor = f - m_tie;
   return f - m_tie;
 }
 
@@ -391,6 +406,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   m_pkey.push_back(lowest - m_reach - m_tie);
   m_pactive.push_back(1);
   m_pdirty.push_back(1);
+  m_pmemo.emplace_back();
   mark_dirty_near(m_best_c, q.cand.radius);
   add_source(id);
   return true;
@@ -420,7 +436,7 @@ Packing Heuristic_packer<K>::run() {
       const Vec2 p = a + (static_cast<double>(k) / n) * (b - a), r = a + (static_cast<double>(k + 1) / n) * (b - a);
       // The rounded chunk ends are off the line by ulps: the key is lowered by a margin.
       const double key = std::min(height(p), height(r)) - rmax - m_tie;
-      m_chunks.push_back({static_cast<int>(s), p, r, key});
+      m_chunks.push_back({static_cast<int>(s), p, r, key, true, 1, {}});
       ++m_seg_active[s];
     }
   }
