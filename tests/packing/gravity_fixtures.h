@@ -21,6 +21,10 @@ inline Scene scene(const std::string& domain, int seed, const std::string& extra
                      "t", "");
 }
 inline const std::string kBox = R"j("domain": {"type": "rectangle", "width": 40, "height": 40})j";
+// Two layers of 20 in kBox: pentagons of size 5, then smaller heptagons.
+inline const std::string kTwoLayers = R"j("layers": [
+      {"height": 20, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 5}},
+      {"height": 20, "shapes": [{"type": "regular", "vertices": 7, "jitter": 5}], "size": {"fixed": 3.5}}])j";
 // An L-shaped container with a square hole: concave, holed.
 inline const std::string kHoledL =
     R"j("domain": {"wkt": "POLYGON((0 0, 50 0, 50 20, 25 20, 25 45, 0 45, 0 0), (8 8, 16 8, 16 16, 8 16, 8 8))"})j";

@@ -32,11 +32,8 @@ TEST(Gravity, DeterministicAndTheKernelsAgree) {
 }
 
 TEST(Gravity, LayersShareTheContainerAndConfineKeepsEachInItsBand) {
-  const std::string layers = R"j("layers": [
-      {"height": 20, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 5}},
-      {"height": 20, "shapes": [{"type": "regular", "vertices": 7, "jitter": 5}], "size": {"fixed": 3.5}}])j";
   auto layered = [&](bool confine, const std::string& method) {
-    return parse_scene("{" + kBox + ", " + layers + ", \"method\": \"" + method + "\", \"seed\": 2" +
+    return parse_scene("{" + kBox + ", " + kTwoLayers + ", \"method\": \"" + method + "\", \"seed\": 2" +
                            (confine ? ", \"confine\": true" : "") + "}",
                        "t", "");
   };

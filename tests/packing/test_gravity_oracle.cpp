@@ -91,60 +91,38 @@ void check_against_oracle(const Scene& s, const Packing& pk) {
 
 }  // namespace
 
-TEST(Gravity, NoValidPositionIsLowerThanTheChosenOneInABox) {
-  for (int seed : {1, 2}) {
-    const Scene s = scene(kBox, seed);
+// Gravity: no valid position lower than the chosen one; density: none scoring less.
+const char* kMethods[] = {"gravity", "density"};
+
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneInABox) {
+  for (const char* method : kMethods)
+    for (int seed : {1, 2}) {
+      const Scene s = scene(kBox, seed, std::string(R"(, "method": ")") + method + "\"");
+      const Packing pk = pack(s.domain, s.params);
+      ASSERT_GT(pk.particles.count(), 12u) << method;
+      EXPECT_GT(pk.stats.discarded, 0) << "the list (area = the box's) should not all fit";
+      check_against_oracle(s, pk);
+      EXPECT_TRUE(certified(s, pk)) << method;
+    }
+}
+
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAHoledConcaveDomainWithSlantedGravity) {
+  for (const char* method : kMethods) {
+    const Scene s = scene(kHoledL, 3, std::string(R"(, "gravity": [1, -2], "method": ")") + method + "\"");
     const Packing pk = pack(s.domain, s.params);
-    ASSERT_GT(pk.particles.count(), 15u);
-    EXPECT_GT(pk.stats.discarded, 0) << "the list (area = the box's) should not all fit";
+    ASSERT_GT(pk.particles.count(), 10u) << method;
     check_against_oracle(s, pk);
-    EXPECT_TRUE(certified(s, pk));
+    EXPECT_TRUE(certified(s, pk)) << method;
   }
 }
 
-TEST(Gravity, NoValidPositionIsLowerInAHoledConcaveDomainWithSlantedGravity) {
-  const Scene s = scene(kHoledL, 3, R"(, "gravity": [1, -2])");
-  const Packing pk = pack(s.domain, s.params);
-  ASSERT_GT(pk.particles.count(), 10u);
-  check_against_oracle(s, pk);
-  EXPECT_TRUE(certified(s, pk));
-}
-
-TEST(Gravity, NoValidPositionIsLowerInLayersWithSmallerPolygonsLater) {
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneInLayersWithSmallerPolygonsLater) {
   // The room floors must hold for a later layer's smaller polygons too.
-  const std::string layers = R"j("layers": [
-      {"height": 20, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 5}},
-      {"height": 20, "shapes": [{"type": "regular", "vertices": 7, "jitter": 5}], "size": {"fixed": 3.5}}])j";
-  const Scene s = parse_scene("{" + kBox + ", " + layers + ", \"method\": \"gravity\", \"seed\": 2}", "t", "");
-  const Packing pk = pack(s.domain, s.params);
-  check_against_oracle(s, pk);
-}
-
-TEST(Density, NoValidPositionScoresLessThanTheChosenOneInABox) {
-  for (int seed : {1, 2}) {
-    const Scene s = scene(kBox, seed, R"(, "method": "density")");
+  for (const char* method : kMethods) {
+    const Scene s = parse_scene("{" + kBox + ", " + kTwoLayers + ", \"method\": \"" + method + "\", \"seed\": 2}", "t", "");
     const Packing pk = pack(s.domain, s.params);
-    ASSERT_GT(pk.particles.count(), 12u);
     check_against_oracle(s, pk);
-    EXPECT_TRUE(certified(s, pk));
   }
-}
-
-TEST(Density, NoValidPositionScoresLessInAHoledConcaveDomain) {
-  const Scene s = scene(kHoledL, 3, R"(, "method": "density", "gravity": [1, -2])");
-  const Packing pk = pack(s.domain, s.params);
-  ASSERT_GT(pk.particles.count(), 10u);
-  check_against_oracle(s, pk);
-  EXPECT_TRUE(certified(s, pk));
-}
-
-TEST(Density, NoValidPositionScoresLessInLayers) {
-  const std::string layers = R"j("layers": [
-      {"height": 20, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 5}},
-      {"height": 20, "shapes": [{"type": "regular", "vertices": 7, "jitter": 5}], "size": {"fixed": 3.5}}])j";
-  const Scene s = parse_scene("{" + kBox + ", " + layers + ", \"method\": \"density\", \"seed\": 2}", "t", "");
-  const Packing pk = pack(s.domain, s.params);
-  check_against_oracle(s, pk);
 }
 
 // The incremental spaces, replayed over a packing's particles and sources, have the

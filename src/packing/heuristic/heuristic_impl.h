@@ -64,13 +64,13 @@ class Heuristic_packer : Placement_engine<K> {
   Packing run();
 
  private:
-  // Source ids: a particle id (>= 0) or -1 - k for wall chunk k.
   // A source's last room test: while its witness cell holds, with the same threshold
   // and reach, a new test would return the same floor (lowest_room).
   struct Room_memo {
     Room_witness cell;
     double threshold = -1, reach = -1, floor = 0;
   };
+  // Source ids: a particle id (>= 0) or -1 - k for wall chunk k.
   struct Chunk {
     int seg;
     Vec2 a, b;
