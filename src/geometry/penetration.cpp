@@ -5,10 +5,14 @@
 
 namespace afpack {
 
-double penetration_depth(Poly_view a, Poly_view b) {
+namespace {
+
+// The smallest projection overlap over the edge normals of x and y (SAT), stopping as
+// soon as it is below `stop` (then some value below stop is returned).
+long double sat_overlap(Poly_view a, Poly_view b, long double stop) {
   long double depth = HUGE_VALL;
   auto axes = [&](Poly_view x, Poly_view y) {
-    for (int i = 0; i < x.n; ++i) {
+    for (int i = 0; i < x.n && depth >= stop; ++i) {
       const long double ex = (long double)x[(i + 1) % x.n].x - x[i].x, ey = (long double)x[(i + 1) % x.n].y - x[i].y;
       const long double l = std::sqrt(ex * ex + ey * ey);
       const long double nx = ey / l, ny = -ex / l;
@@ -20,7 +24,78 @@ double penetration_depth(Poly_view a, Poly_view b) {
   };
   axes(a, b);
   axes(b, a);
-  return static_cast<double>(std::max(depth, 0.0L));
+  return depth;
+}
+
+// The same minimum in O(n + m): the outward normals of x's edges turn monotonically
+// (CCW), so y's vertex of least projection advances monotonically around y, and x's
+// greatest projection on its own edge's normal is at that edge's end points. Equal to
+// sat_overlap up to rounding (the maxima are taken over fewer, equal-valued points).
+long double sat_overlap_walk(Poly_view a, Poly_view b, long double stop) {
+  long double depth = HUGE_VALL;
+  auto axes = [&](Poly_view x, Poly_view y) {
+    int j = -1;
+    long double lj = 0;
+    for (int i = 0; i < x.n && depth >= stop; ++i) {
+      const Vec2 p = x[i], q = x[(i + 1) % x.n];
+      const long double ex = (long double)q.x - p.x, ey = (long double)q.y - p.y;
+      const long double l = std::sqrt(ex * ex + ey * ey);
+      const long double nx = ey / l, ny = -ex / l;
+      const long double hx = std::max(p.x * nx + p.y * ny, q.x * nx + q.y * ny);
+      auto proj = [&](int k) { return y[k].x * nx + y[k].y * ny; };
+      if (j < 0) {  // the first axis: a full scan
+        j = 0, lj = proj(0);
+        for (int k = 1; k < y.n; ++k)
+          if (proj(k) < lj) j = k, lj = proj(k);
+      } else {
+        lj = proj(j);
+        for (int steps = 0; steps < y.n; ++steps) {
+          const int k = (j + 1) % y.n;
+          const long double lk = proj(k);
+          if (!(lk <= lj)) break;
+          j = k, lj = lk;
+        }
+      }
+      depth = std::min(depth, hx - lj);
+    }
+  };
+  axes(a, b);
+  axes(b, a);
+  return depth;
+}
+
+// How deep the vertex mean of x (an interior point) lies inside y: its smallest
+// distance to y's edge lines (negative outside), in long double; m: largest |coordinate|.
+long double mean_depth(Poly_view x, Poly_view y, long double& m) {
+  long double px = 0, py = 0;
+  for (int k = 0; k < x.n; ++k) px += x[k].x, py += x[k].y;
+  px /= x.n, py /= x.n;
+  long double d = HUGE_VALL;
+  for (int i = 0; i < y.n; ++i) {
+    const Vec2 u = y[i], w = y[(i + 1) % y.n];
+    const long double ex = (long double)w.x - u.x, ey = (long double)w.y - u.y;
+    d = std::min(d, (ex * (py - u.y) - ey * (px - u.x)) / std::sqrt(ex * ex + ey * ey));  // CCW: inside > 0
+    m = std::max({m, std::fabs((long double)u.x), std::fabs((long double)u.y)});
+  }
+  return d;
+}
+
+}  // namespace
+
+double penetration_depth(Poly_view a, Poly_view b) {
+  return static_cast<double>(std::max(sat_overlap(a, b, -HUGE_VALL), 0.0L));
+}
+
+bool penetrates_at_least(Poly_view a, Poly_view b, double t) {
+  // A point of a at depth d inside b must travel at least d for the two to separate,
+  // so the penetration depth is >= d. Taken only with a margin (twice t, plus far
+  // more than the rounding of both computations) that keeps the answer the SAT's.
+  long double m = 0;
+  const long double da = mean_depth(a, b, m), db = mean_depth(b, a, m);
+  if (std::max(da, db) >= 2.0L * t + 1e-15L * m) return true;
+  // Polygons of many vertices (ellipses) take the O(n + m) walk; few, the plain scan.
+  const long double d = a.n * b.n > 64 ? sat_overlap_walk(a, b, t) : sat_overlap(a, b, t);
+  return std::max(d, 0.0L) >= t;
 }
 
 }  // namespace afpack

@@ -67,22 +67,66 @@ Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, Poly_view q
   const std::vector<Vec2>& a = m_elems[e].v;
   walk_into(q.p, q.n, true, m_q);  // clockwise
   const std::vector<Vec2>& w = m_q.v;
-  const int na = static_cast<int>(a.size());
+  const int na = static_cast<int>(a.size()), nw = q.n;
   const int e0 = edge >= 0 ? edge : 0, e1 = edge >= 0 ? edge + 1 : na;
+  const int v1 = std::min(e1, na - 1 + (edge >= 0));  // the element's vertices: e0 .. v1 (mod na)
+  // A bound on the nearest distance from one pair (the vertex of each side nearest the
+  // other's vertex mean): a pair whose edge's disc lies farther cannot be the nearest,
+  // so the scans below skip it and return what the full scans would, ties included.
+  auto mean = [](const std::vector<Vec2>& v, int i0, int i1) {
+    Vec2 m{0, 0};
+    for (int i = i0; i <= i1; ++i) m = m + v[i % v.size()];
+    return (1.0 / (i1 - i0 + 1)) * m;
+  };
+  auto nearest_to = [](const std::vector<Vec2>& v, int i0, int i1, Vec2 p) {
+    int best = i0;
+    for (int i = i0; i <= i1; ++i)
+      if (norm2(v[i % v.size()] - p) < norm2(v[best % v.size()] - p)) best = i;
+    return best % static_cast<int>(v.size());
+  };
+  // Polygons of few vertices: the plain scans are cheaper than the bound.
+  const bool prune = (e1 - e0) * nw > 64;
+  double g2 = HUGE_VAL;
+  if (prune) {
+    const Vec2 pw = w[nearest_to(w, 0, nw - 1, mean(a, e0, v1))];
+    for (int i = e0; i < e1; ++i) g2 = std::min(g2, norm2(nearest_on_edge(a, i, pw).second - pw));
+    const Vec2 pa = a[nearest_to(a, e0, v1, mean(w, 0, nw - 1))];
+    for (int j = 0; j < nw; ++j) g2 = std::min(g2, norm2(nearest_on_edge(w, j, pa).second - pa));
+  }
+  const double g = std::sqrt(g2) * (1 + 1e-9) + 1e-300;
+  // Skip (p, edge i of v) when p is farther than g from every point of the edge (its
+  // disc about the midpoint, radius half its length, grown by g).
+  thread_local std::vector<double> reach_a, reach_w;
+  auto reaches = [g](const std::vector<Vec2>& v, int i0, int i1, std::vector<double>& r) {
+    r.resize(v.size());
+    for (int i = i0; i < i1; ++i) {
+      const double x = g + 0.5 * norm(v[(i + 1) % v.size()] - v[i]);
+      r[i] = x * x * (1 + 1e-12);
+    }
+  };
+  if (prune) {
+    reaches(a, e0, e1, reach_a);
+    reaches(w, 0, nw, reach_w);
+  }
+  auto far = [](const std::vector<Vec2>& v, const std::vector<double>& r, int i, Vec2 p) {
+    return norm2(p - 0.5 * (v[i] + v[(i + 1) % v.size()])) > r[i];
+  };
   Touch best;
   double d2 = HUGE_VAL;
   // q's vertices against the element's edges, then the element's vertices against q's
   // edges: the nearest pair of two convex boundaries (or a convex one and a wall) has a
   // vertex at one end.
-  for (int j = 0; j < q.n; ++j)
+  for (int j = 0; j < nw; ++j)
     for (int i = e0; i < e1; ++i) {
+      if (prune && far(a, reach_a, i, w[j])) continue;
       const auto [s, p] = nearest_on_edge(a, i, w[j]);
       const double d = norm2(p - w[j]);
       if (d < d2) d2 = d, best = {s, static_cast<double>(j), p, w[j]};
     }
-  for (int i = e0; i <= std::min(e1, na - 1 + (edge >= 0)); ++i) {
+  for (int i = e0; i <= v1; ++i) {
     const int vi = i % na;
-    for (int j = 0; j < q.n; ++j) {
+    for (int j = 0; j < nw; ++j) {
+      if (prune && far(w, reach_w, j, a[vi])) continue;
       const auto [s, p] = nearest_on_edge(w, j, a[vi]);
       const double d = norm2(p - a[vi]);
       if (d < d2) d2 = d, best = {static_cast<double>(vi), s, a[vi], p};

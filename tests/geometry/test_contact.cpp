@@ -12,6 +12,7 @@
 #include "afpack/geometry/contact.h"
 #include "afpack/geometry/hull.h"
 #include "afpack/geometry/kernels.h"
+#include "afpack/geometry/penetration.h"
 
 using namespace afpack;
 
@@ -152,4 +153,30 @@ TEST(Contact, ProvenDoubleFilterAgreesWithExactSat) {
   EXPECT_GT(proven, total / 2);  // clear cases are decided...
   EXPECT_GT(touches, 300);       // ...and exact touches occur, none of them decided
   EXPECT_GE(undecided, touches);
+}
+
+// penetrates_at_least (an interior point's depth, the SAT stopping early, and for many
+// vertices an O(n + m) walk) against the full O(nm) SAT of penetration_depth: random
+// convex polygons of 3-60 vertices overlapping by a random translation, thresholds just
+// below, at and above the depth and far from it.
+TEST(Penetration, AtLeastAgreesWithTheFullSat) {
+  Rng rng(77);
+  std::vector<Vec2> a, b;
+  long deep = 0;
+  for (int it = 0; it < 3000; ++it) {
+    const Shape sa = make_random_convex(3 + (int)rng.below(58), rng), sb = make_random_convex(3 + (int)rng.below(58), rng);
+    transform_shape(sa, 6.28 * rng.uniform01(), 1.0, 1.0, a);
+    transform_shape(sb, 6.28 * rng.uniform01(), 0.3 + rng.uniform01(), 0.3 + rng.uniform01(), b);
+    const Vec2 shift{1.6 * rng.uniform01() - 0.8, 1.6 * rng.uniform01() - 0.8};
+    for (Vec2& p : b) p = p + shift;
+    const double d = penetration_depth(pv(a), pv(b));
+    if (!(d > 0)) continue;
+    ++deep;
+    for (double f : {0.01, 0.5, 0.999999, 1.000001, 2.0}) {
+      const double t = f * d;
+      EXPECT_EQ(penetrates_at_least(pv(a), pv(b), t), d >= t) << "iteration " << it << " t/d " << f;
+      EXPECT_EQ(penetrates_at_least(pv(b), pv(a), t), d >= t) << "iteration " << it << " t/d " << f << " swapped";
+    }
+  }
+  EXPECT_GT(deep, 1000);
 }

@@ -353,3 +353,23 @@ TEST(TimeLimit, HoldsAcrossReseeds) {
   const Verify_report r = verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "mem"));
   EXPECT_TRUE(r.certified());
 }
+
+// --time-limit in a heuristic: a density packing in exact arithmetic against a finely
+// tessellated circle spends about 60 ms per polygon (every wall pair near the polygons
+// is evaluated), and the limit was checked every 64 polygons only, so a list of 30 ran
+// to the end (fuzz_scene: 10 s under ASan with a 2 s limit). Now it is checked before
+// every polygon; the bound is a functional one (a few polygons past the limit).
+TEST(TimeLimit, HoldsInTheHeuristics) {
+  Scene s = load_scene(std::string(AFPACK_SOURCE_DIR) +
+                       "/tests/fuzz/regressions/scene/density_exact_curved_time_limit.json");
+  const Packing all = pack(s.domain, s.params);
+  ASSERT_FALSE(all.stats.time_limited);
+  if (all.stats.time_s < 0.5) GTEST_SKIP() << "the full packing took only " << all.stats.time_s << " s here";
+  s.params.time_limit_s = 0.05;
+  const Packing pk = pack(s.domain, s.params);
+  EXPECT_TRUE(pk.stats.time_limited);
+  EXPECT_LT(pk.stats.time_s, 0.4 * all.stats.time_s);
+  EXPECT_LT(pk.particles.count(), all.particles.count());
+  const Verify_report r = verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "mem"));
+  EXPECT_TRUE(r.certified());
+}

@@ -128,9 +128,13 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneInLayersWithSmallerPolygonsLate
 // The incremental spaces, replayed over a packing's particles and sources, have the
 // cycles of the spaces rebuilt from scratch (areas to 1e-9 of the domain's).
 TEST(Spaces, IncrementalCyclesAreTheSpacesRebuiltFromScratch) {
+  // Pentagons and heptagons, then ellipses of 40 vertices and more (the pruned touch).
+  const std::string ellipses = R"j("particles": {"shapes": [{"type": "ellipse", "aspect": 2.5}], "size": {"fixed": 4}})j";
   for (const char* method : {"density", "gravity"})
-    for (const std::string& dom : {kBox, kHoledL}) {
-      const Scene s = scene(dom, 4, std::string(R"(, "method": ")") + method + "\"");
+    for (const std::string& dom : {kBox, kHoledL, kHoledL + ", " + ellipses}) {
+      const bool ell = dom.find("ellipse") != std::string::npos;
+      const Scene s = ell ? parse_scene("{" + dom + ", \"method\": \"" + method + "\", \"seed\": 4}", "t", "")
+                          : scene(dom, 4, std::string(R"(, "method": ")") + method + "\"");
       const Packing pk = pack(s.domain, s.params);
       ASSERT_EQ(pk.sources.size(), pk.particles.count());
       Vec2 lo, hi;

@@ -8,5 +8,9 @@
 namespace afpack {
 
 double penetration_depth(Poly_view a, Poly_view b);
+/// penetration_depth(a, b) >= t (t > 0), the same answer (up to rounding) sooner: a
+/// deep overlap is seen from one interior point, a shallow one stops the SAT at its
+/// first small axis, and polygons of many vertices take an O(n + m) walk.
+bool penetrates_at_least(Poly_view a, Poly_view b, double t);
 
 }  // namespace afpack

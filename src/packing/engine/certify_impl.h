@@ -39,7 +39,7 @@ bool Placement_engine<K>::blocked(Poly_view v, Vec2 c, double r, int d, int e) {
     if (norm2(ps.center[j] - c) > rr * rr) return;
     const Poly_view w = ps.poly(j);
     if (separated_along(v, w, ps.center[j] - c) || separated_along(w, v, c - ps.center[j])) return;
-    hit = penetration_depth(v, w) >= tol::rounding_depth * r;
+    hit = penetrates_at_least(v, w, tol::rounding_depth * r);
   });
   return hit;
 }
@@ -152,7 +152,7 @@ bool Placement_engine<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wa
       if (crosses(v, s)) {
         if (touches_by_construction(s, d, e) || s == wall) rounding = true;
         else if (!fast && m_repair_wall_rounding &&
-                 penetration_depth(v, Poly_view{m_seg_pts[s].data(), 2}) < tol::rounding_depth * cand.radius) {
+                 !penetrates_at_least(v, Poly_view{m_seg_pts[s].data(), 2}, tol::rounding_depth * cand.radius)) {
           // Crossed by a rounding of the touching position only (the particle touches the
           // common vertex of two walls, one of them d or e): repaired like a particle's.
           m_tiny_walls.push_back(s);
@@ -169,7 +169,7 @@ bool Placement_engine<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wa
     bool others = false;
     for (int j : m_over) {
       if (j == d || j == e) continue;
-      if (!fast && penetration_depth(v, m_out.particles.poly(j)) < tol::rounding_depth * cand.radius)
+      if (!fast && !penetrates_at_least(v, m_out.particles.poly(j), tol::rounding_depth * cand.radius))
         m_tiny.push_back(j);
       else
         others = true;

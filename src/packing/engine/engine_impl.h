@@ -75,7 +75,7 @@ class Placement_engine {
     for (const Ring& r : m_ib_pieces) {
       const Poly_view w{r.data(), (int)r.size()};
       if (polygon_contact<K>(v, w) == Contact_state::overlap &&
-          (fast || penetration_depth(v, w) >= tol::rounding_depth * cand.radius))
+          (fast || penetrates_at_least(v, w, tol::rounding_depth * cand.radius)))
         return true;
     }
     return false;

@@ -272,8 +272,9 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
     const int k0 = m_seg_chunk[s], n = m_seg_chunk[s + 1] - k0;
     const Vec2 a = m_segs[s].a, t = m_segs[s].b - a;
     const double len = norm(t), u = dot(c - a, t) / len, w = reach + len / n;
-    const int lo = std::max(0, static_cast<int>(std::floor((u - w) / len * n)));
-    const int hi = std::min(n - 1, static_cast<int>(std::ceil((u + w) / len * n)));
+    // Clamped in double first: a short segment far from c gives ratios beyond int.
+    const int lo = static_cast<int>(std::clamp(std::floor((u - w) / len * n), 0.0, n - 1.0));
+    const int hi = static_cast<int>(std::clamp(std::ceil((u + w) / len * n), 0.0, n - 1.0));
     for (int k = lo; k <= hi; ++k) m_chunks[k0 + k].dirty = 1;
   }
 }
@@ -499,7 +500,7 @@ Packing Heuristic_packer<K>::run() {
     Particle_source src(L.particles, m_p.seed + 1000003ull * li);
     Polygon_entry q;
     for (std::size_t i = 0; i < length[li]; ++i, ++next) {
-      if ((next & 63) == 0 && out_of_time(t0)) {
+      if (out_of_time(t0)) {  // per polygon: one may take milliseconds (density, fine curved walls)
         m_out.stats.time_limited = true;
         break;
       }
