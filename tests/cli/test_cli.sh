@@ -196,6 +196,12 @@ check gravity 0 '"discarded": ' "$bin" pack "$data/torres/gravity_5-7v.json" --o
 check gravity-layers 0 '"efficiency": 0.7' "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/gl" --json
 check gravity-method 0 '"method": "gravity"' "$bin" pack "$tmp/plain.json" --out "$tmp/gm" --max-particles 200 --method gravity --json
 check layers-open 2 "the scene has layers, which only the gravity and density heuristics pack" "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/glo" --method open
+# The density heuristic: the same report block, the --method override on a layered scene,
+# the summary's wording, and an unknown method named.
+check density 0 '"room_reused": ' "$bin" pack "$data/torres/density_5-7v.json" --out "$tmp/de" --json
+check density-method 0 '"method": "density"' "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/dm" --method density --json
+check density-summary 0 "(density heuristic, filtered kernel" "$bin" pack "$data/torres/density_holed.json" --out "$tmp/dh"
+check method-unknown 2 "--method: must be open, closed, gravity or density" "$bin" pack "$tmp/plain.json" --out "$tmp/mu" --method densty
 # The LMGC90 export: one $bdyty per particle of the report, listed in the summary.
 cat > "$tmp/lmgc.json" <<'JSON'
 {"domain": {"type": "rectangle", "width": 20, "height": 20}, "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 1.0, "max": 1.2}}, "outputs": ["BODIES.DAT"]}
