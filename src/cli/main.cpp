@@ -386,6 +386,9 @@ int cmd_pack(int argc, char** argv) {
   if (progress) std::fprintf(stderr, "\r\033[K");
   const Packing& pk = run.packing;
   const Verify_report& vr = run.verify;
+  if (pk.particles.count() == 0 && pk.stats.time_limited)
+    throw Input_error(sc.path + ": --time-limit reached after " + std::to_string(pk.stats.time_s) +
+                      " s, before the first particle was placed (allow more time)");
   if (pk.particles.count() == 0) {
     // With no particles the largest empty disc is the domain's inradius.
     char msg[512];

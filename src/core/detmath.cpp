@@ -42,6 +42,10 @@ double log(double x) {
 }
 
 void sincos(double x, double& s, double& c) {
+  // Beyond 1e15 a double angle is not known to 0.1 rad, and the two-part reduction
+  // below loses all its digits (the series then diverges): reduce by the double 2 pi
+  // first (fmod is exact), which gives some angle, the same on every machine.
+  if (!(std::fabs(x) < 1e15)) x = std::fmod(x, 2 * pi);
   const double k = std::nearbyint(x * 0.63661977236758134308);  // x / (pi/2)
   const double r = (x - k * pio2_hi) - k * pio2_lo;              // |r| <= pi/4
   const double r2 = r * r;

@@ -44,3 +44,21 @@ TEST(Detmath, ExactAtSpecialPoints) {
   EXPECT_EQ(c, 1.0);
   EXPECT_NEAR(detmath::log(8.0), 3 * std::log(2.0), 2 * DBL_EPSILON);
 }
+
+// A huge angle (a scene's rotation of 1e123 degrees, found by fuzz_scene): its quadrant
+// index was beyond long (the sanitized build flagged the cast) and the reduction lost all
+// its digits, so the series diverged (sin 1e19 came out 3e37: a particle 1e37 wide). The
+// result is an arbitrary angle's, but must be finite, on the unit circle, and the same on
+// every run.
+TEST(Detmath, SinCosOfHugeAnglesStaysDefined) {
+  for (double x : {1e19, -3e20, 7.4e121 * 1.5707963267948966, 1e300}) {
+    double s, c, s2, c2;
+    detmath::sincos(x, s, c);
+    detmath::sincos(x, s2, c2);
+    EXPECT_TRUE(std::isfinite(s) && std::isfinite(c)) << x;
+    EXPECT_LE(std::fabs(s), 1.0 + 1e-12) << x;
+    EXPECT_LE(std::fabs(c), 1.0 + 1e-12) << x;
+    EXPECT_EQ(s, s2);
+    EXPECT_EQ(c, c2);
+  }
+}

@@ -170,6 +170,7 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<std::pair<int, int>> m_seg_elem;  // per wall segment: (ring element, edge)
   std::vector<Vec2> m_qtmp;
   double m_no_cut = 0;
+  std::chrono::steady_clock::time_point m_t0;  // the packing's start (--time-limit)
 };
 
 template <class K>
@@ -323,7 +324,14 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   const double D = q.diameter;
   const auto& ps = m_out.particles;
   std::vector<std::pair<int, double>> rekey;  // (source, old key): re-queued after the walk
+  long visits = 0;
   for (auto it = m_queue.begin(); it != m_queue.end(); ++it) {
+    // --time-limit inside a polygon too: with many wall chunks (a long thin domain) one
+    // polygon's walk may take long. The polygon is then neither placed nor discarded.
+    if ((++visits & 255) == 0 && out_of_time(m_t0)) {
+      m_out.stats.time_limited = true;
+      break;
+    }
     const int sid = it->second;
     double key = it->first;
     if (m_has_best && key > m_best_h + m_tie) break;
@@ -374,7 +382,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
         if (s != ch.seg && m_seg_active[s]) evaluate(wall_elem(ch.seg), wall_elem(s), q);
     }
   }
-  settle(HUGE_VAL, q);
+  if (!m_out.stats.time_limited) settle(HUGE_VAL, q);
   for (const auto& [sid, old] : rekey) {
     m_queue.erase({old, sid});
     if (key_of(sid) == HUGE_VAL) {  // no room near it: retired
@@ -388,7 +396,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     }
     add_source(sid);
   }
-  if (!m_has_best) return false;
+  if (!m_has_best || m_out.stats.time_limited) return false;
   q.cand.resize(m_best_size);
   instance(q.cand, m_best_c, m_tmp);
   const bool fitted = m_best_a <= -10 || m_best_b <= -10;
@@ -415,7 +423,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
 
 template <class K>
 Packing Heuristic_packer<K>::run() {
-  const auto t0 = std::chrono::steady_clock::now();
+  m_t0 = std::chrono::steady_clock::now();
   this->init_engine();
   Vec2 lo, hi;
   m_dom.bbox(lo, hi);
@@ -500,7 +508,7 @@ Packing Heuristic_packer<K>::run() {
     Particle_source src(L.particles, m_p.seed + 1000003ull * li);
     Polygon_entry q;
     for (std::size_t i = 0; i < length[li]; ++i, ++next) {
-      if (out_of_time(t0)) {  // per polygon: one may take milliseconds (density, fine curved walls)
+      if (out_of_time(m_t0)) {  // per polygon: one may take milliseconds (density, fine curved walls)
         m_out.stats.time_limited = true;
         break;
       }
@@ -511,10 +519,13 @@ Packing Heuristic_packer<K>::run() {
       m_inradius_min = std::nextafter(inr_suffix[next], 0.0f);
       m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
-      if (!place_one(q)) ++m_out.stats.discarded;
+      if (!place_one(q)) {
+        if (m_out.stats.time_limited) break;
+        ++m_out.stats.discarded;
+      }
     }
   }
-  m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
   return std::move(m_out);
 }
 
