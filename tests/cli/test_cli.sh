@@ -201,6 +201,7 @@ check layers-open 2 "the scene has layers, which only the gravity and density he
 check density 0 '"room_reused": ' "$bin" pack "$data/torres/density_5-7v.json" --out "$tmp/de" --json
 check density-method 0 '"method": "density"' "$bin" pack "$data/torres/gravity_layers.json" --out "$tmp/dm" --method density --json
 check density-summary 0 "(density heuristic, filtered kernel" "$bin" pack "$data/torres/density_holed.json" --out "$tmp/dh"
+check time-limit-first 2 "before the first particle was placed" "$bin" pack "$data/../tests/fuzz/regressions/scene/density_long_spike_time_limit.json" --out "$tmp/tl" --time-limit 0.05
 check method-unknown 2 "--method: must be open, closed, gravity or density" "$bin" pack "$tmp/plain.json" --out "$tmp/mu" --method densty
 # The LMGC90 export: one $bdyty per particle of the report, listed in the summary.
 cat > "$tmp/lmgc.json" <<'JSON'
