@@ -7,56 +7,38 @@ namespace afpack {
 
 namespace {
 
-// The smallest projection overlap over the edge normals of x and y (SAT), stopping as
-// soon as it is below `stop` (then some value below stop is returned).
-long double sat_overlap(Poly_view a, Poly_view b, long double stop) {
+// The smallest projection overlap over the edge normals of a and b (SAT), stopping as
+// soon as it is below `stop` (then some value below stop is returned). walk: in O(n + m)
+// instead of O(nm): the outward normals of x's edges turn monotonically (CCW), so y's
+// vertex of least projection advances monotonically around y, and x's greatest
+// projection on its own edge's normal is at that edge's end points; equal to the scan up
+// to rounding (the maxima are taken over fewer, equal-valued points).
+long double sat_overlap(Poly_view a, Poly_view b, long double stop, bool walk) {
   long double depth = HUGE_VALL;
   auto axes = [&](Poly_view x, Poly_view y) {
-    for (int i = 0; i < x.n && depth >= stop; ++i) {
-      const long double ex = (long double)x[(i + 1) % x.n].x - x[i].x, ey = (long double)x[(i + 1) % x.n].y - x[i].y;
-      const long double l = std::sqrt(ex * ex + ey * ey);
-      const long double nx = ey / l, ny = -ex / l;
-      long double hx = -HUGE_VALL, ly = HUGE_VALL;
-      for (int k = 0; k < x.n; ++k) hx = std::max(hx, x[k].x * nx + x[k].y * ny);
-      for (int k = 0; k < y.n; ++k) ly = std::min(ly, y[k].x * nx + y[k].y * ny);
-      depth = std::min(depth, hx - ly);
-    }
-  };
-  axes(a, b);
-  axes(b, a);
-  return depth;
-}
-
-// The same minimum in O(n + m): the outward normals of x's edges turn monotonically
-// (CCW), so y's vertex of least projection advances monotonically around y, and x's
-// greatest projection on its own edge's normal is at that edge's end points. Equal to
-// sat_overlap up to rounding (the maxima are taken over fewer, equal-valued points).
-long double sat_overlap_walk(Poly_view a, Poly_view b, long double stop) {
-  long double depth = HUGE_VALL;
-  auto axes = [&](Poly_view x, Poly_view y) {
-    int j = -1;
-    long double lj = 0;
+    int j = -1;  // walk: y's vertex of least projection on the previous axis
     for (int i = 0; i < x.n && depth >= stop; ++i) {
       const Vec2 p = x[i], q = x[(i + 1) % x.n];
       const long double ex = (long double)q.x - p.x, ey = (long double)q.y - p.y;
       const long double l = std::sqrt(ex * ex + ey * ey);
       const long double nx = ey / l, ny = -ex / l;
-      const long double hx = std::max(p.x * nx + p.y * ny, q.x * nx + q.y * ny);
-      auto proj = [&](int k) { return y[k].x * nx + y[k].y * ny; };
-      if (j < 0) {  // the first axis: a full scan
-        j = 0, lj = proj(0);
-        for (int k = 1; k < y.n; ++k)
-          if (proj(k) < lj) j = k, lj = proj(k);
+      auto proj = [&](Vec2 v) { return v.x * nx + v.y * ny; };
+      long double hx = -HUGE_VALL, ly = HUGE_VALL;
+      if (!walk || j < 0) {  // a full scan (walk: the first axis only)
+        for (int k = 0; k < x.n && !walk; ++k) hx = std::max(hx, proj(x[k]));
+        for (int k = 0; k < y.n; ++k)
+          if (proj(y[k]) < ly) ly = proj(y[k]), j = k;
       } else {
-        lj = proj(j);
+        ly = proj(y[j]);
         for (int steps = 0; steps < y.n; ++steps) {
           const int k = (j + 1) % y.n;
-          const long double lk = proj(k);
-          if (!(lk <= lj)) break;
-          j = k, lj = lk;
+          const long double lk = proj(y[k]);
+          if (!(lk <= ly)) break;
+          j = k, ly = lk;
         }
       }
-      depth = std::min(depth, hx - lj);
+      if (walk) hx = std::max(proj(p), proj(q));
+      depth = std::min(depth, hx - ly);
     }
   };
   axes(a, b);
@@ -83,7 +65,7 @@ long double mean_depth(Poly_view x, Poly_view y, long double& m) {
 }  // namespace
 
 double penetration_depth(Poly_view a, Poly_view b) {
-  return static_cast<double>(std::max(sat_overlap(a, b, -HUGE_VALL), 0.0L));
+  return static_cast<double>(std::max(sat_overlap(a, b, -HUGE_VALL, false), 0.0L));
 }
 
 bool penetrates_at_least(Poly_view a, Poly_view b, double t) {
@@ -94,7 +76,7 @@ bool penetrates_at_least(Poly_view a, Poly_view b, double t) {
   const long double da = mean_depth(a, b, m), db = mean_depth(b, a, m);
   if (std::max(da, db) >= 2.0L * t + 1e-15L * m) return true;
   // Polygons of many vertices (ellipses) take the O(n + m) walk; few, the plain scan.
-  const long double d = a.n * b.n > 64 ? sat_overlap_walk(a, b, t) : sat_overlap(a, b, t);
+  const long double d = sat_overlap(a, b, t, a.n * b.n > 64);
   return std::max(d, 0.0L) >= t;
 }
 

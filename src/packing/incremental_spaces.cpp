@@ -63,11 +63,10 @@ double Incremental_spaces::arc_value(const Element& e, double s0, Vec2 p0, doubl
   return cross(p0, e.v[k]) + mid + cross(e.v[i1], p1);
 }
 
-Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, Poly_view q) const {
+Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge) const {
   const std::vector<Vec2>& a = m_elems[e].v;
-  walk_into(q.p, q.n, true, m_q);  // clockwise
-  const std::vector<Vec2>& w = m_q.v;
-  const int na = static_cast<int>(a.size()), nw = q.n;
+  const std::vector<Vec2>& w = m_q.v;  // clockwise
+  const int na = static_cast<int>(a.size()), nw = static_cast<int>(w.size());
   const int e0 = edge >= 0 ? edge : 0, e1 = edge >= 0 ? edge + 1 : na;
   const int v1 = std::min(e1, na - 1 + (edge >= 0));  // the element's vertices: e0 .. v1 (mod na)
   // A bound on the nearest distance from one pair (the vertex of each side nearest the
@@ -194,16 +193,14 @@ void Incremental_spaces::link(int ex, double sx, Vec2 px, int ey, double sy, Vec
   }
 }
 
-int Incremental_spaces::insert(Poly_view q, int ea, const Touch& ta, int eb, const Touch& tb) {
-  const int e = add_element(walk_of(q.p, q.n, true));
+int Incremental_spaces::insert(int ea, const Touch& ta, int eb, const Touch& tb) {
+  const int e = add_element(m_q);
   link(e, ta.s_q, ta.p_q, ea, ta.s_elem, ta.p_elem);
   if (!one_point(ea, ta, eb, tb)) link(e, tb.s_q, tb.p_q, eb, tb.s_elem, tb.p_elem);
   return e;
 }
 
-double Incremental_spaces::score(Poly_view q, int ea, const Touch& ta, int eb, const Touch& tb,
-                                 double no_cut) const {
-  walk_into(q.p, q.n, true, m_q);
+double Incremental_spaces::score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const {
   const Element& w = m_q;
   const double q_ab = arc_value(w, ta.s_q, ta.p_q, tb.s_q, tb.p_q, false);  // q's arc from a to b
   const double q_ba = arc_value(w, tb.s_q, tb.p_q, ta.s_q, ta.p_q, false);

@@ -154,7 +154,8 @@ TEST(Spaces, IncrementalCyclesAreTheSpacesRebuiltFromScratch) {
         auto at = [&](int src) { return src >= 0 ? std::pair<int, int>{elem[src], -1} : seg[-1 - src]; };
         const auto [ea, wa] = at(pk.sources[k][0]);
         const auto [eb, wb] = at(pk.sources[k][1]);
-        elem.push_back(sp.insert(v, ea, sp.touch(ea, wa, v), eb, sp.touch(eb, wb, v)));
+        sp.set_polygon(v);
+        elem.push_back(sp.insert(ea, sp.touch(ea, wa), eb, sp.touch(eb, wb)));
         placed.emplace_back(v.p, v.p + v.n);
       }
       std::vector<double> inc = sp.cycle_areas();

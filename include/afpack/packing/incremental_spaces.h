@@ -43,17 +43,20 @@ class Incremental_spaces {
 
   /// A domain ring (domain on its left), unlinked; returns its element id.
   int add_ring(const std::vector<Vec2>& ring);
-  /// Where polygon q (CCW, in place) touches element e; for a ring, only its edge
-  /// `edge` (a wall segment) is considered.
-  Touch touch(int e, int edge, Poly_view q) const;
-  /// Torres's density score of q linked to (ea, ta) and (eb, tb): the smaller area of
-  /// the spaces it would cut its space into. An insertion that cuts nothing scores the
-  /// area left in its space (or, between two untouched obstacles, `no_cut`).
-  double score(Poly_view q, int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const;
-  /// Inserts q linked to its two sources; returns its element id. Two touches of one
+  /// The polygon q (CCW, in place) that touch(), score() and insert() work on, walked
+  /// once for all of them.
+  void set_polygon(Poly_view q) { walk_into(q.p, q.n, true, m_q); }
+  /// Where the polygon touches element e; for a ring, only its edge `edge` (a wall
+  /// segment) is considered.
+  Touch touch(int e, int edge) const;
+  /// Torres's density score of the polygon linked to (ea, ta) and (eb, tb): the smaller
+  /// area of the spaces it would cut its space into. An insertion that cuts nothing
+  /// scores the area left in its space (or, between two untouched obstacles, `no_cut`).
+  double score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const;
+  /// Inserts the polygon linked to its two sources; returns its element id. Two touches of one
   /// element at one point (a corner vertex of two walls: at a convex one, the only way
   /// to touch both) are one link.
-  int insert(Poly_view q, int ea, const Touch& ta, int eb, const Touch& tb);
+  int insert(int ea, const Touch& ta, int eb, const Touch& tb);
 
   /// The largest area of the spaces element e faces (0 if it faces none).
   double largest_adjacent(int e) const;
@@ -110,7 +113,7 @@ class Incremental_spaces {
   std::vector<Element> m_elems;
   std::vector<Arc> m_arcs;
   std::uint32_t m_seq = 0;
-  mutable Element m_q;  // the polygon being scored (scratch, no allocation per call)
+  Element m_q;  // the polygon of set_polygon (scratch, no allocation per call)
   std::uint64_t m_rng = 0x9E3779B97F4A7C15ull;
 };
 

@@ -252,7 +252,8 @@ double Heuristic_packer<K>::density_score(const Candidate& cand, Vec2 c, int el_
   const Poly_view v{m_qtmp.data(), (int)m_qtmp.size()};
   const auto [ea, wa] = space_of(el_a);
   const auto [eb, wb] = space_of(el_b);
-  return m_spaces.score(v, ea, m_spaces.touch(ea, wa, v), eb, m_spaces.touch(eb, wb, v), m_no_cut);
+  m_spaces.set_polygon(v);
+  return m_spaces.score(ea, m_spaces.touch(ea, wa), eb, m_spaces.touch(eb, wb), m_no_cut);
 }
 
 template <class K>
@@ -404,7 +405,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
     const auto [ea, wa] = space_of(m_best_a);
     const auto [eb, wb] = space_of(m_best_b);
-    m_part_elem.push_back(m_spaces.insert(v, ea, m_spaces.touch(ea, wa, v), eb, m_spaces.touch(eb, wb, v)));
+    m_spaces.set_polygon(v);
+    m_part_elem.push_back(m_spaces.insert(ea, m_spaces.touch(ea, wa), eb, m_spaces.touch(eb, wb)));
   }
   m_out.sources.push_back({m_best_a <= -10 ? -1 - wall_of(m_best_a) : m_best_a,
                            m_best_b <= -10 ? -1 - wall_of(m_best_b) : m_best_b});
