@@ -62,7 +62,7 @@ add_library(afpack_core STATIC
   src/geometry/instantiate_exact.cpp
   src/domain/domain.cpp src/domain/partition.cpp src/domain/locator.cpp src/io/wkt.cpp
   src/packing/particle_source.cpp src/packing/grid.cpp src/packing/inner_centre.cpp
-  src/packing/particle_set.cpp src/packing/pack.cpp src/packing/incremental_spaces.cpp
+  src/packing/particle_set.cpp src/packing/room_behind.cpp src/packing/pack.cpp src/packing/incremental_spaces.cpp
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp
   src/mesh/contacts.cpp src/mesh/weld.cpp src/mesh/topology.cpp src/mesh/mesh.cpp src/mesh/mesh_report.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp src/mesh/refine.cpp
   src/effects/vem.cpp src/effects/effects_common.cpp src/effects/diffusion.cpp

@@ -2,6 +2,10 @@
 //   build/tools/bench_pack [--repeat R] [N=1000000] [kernel=fast]   the shape table, both forms
 //   build/tools/bench_pack --scaling [kernel=fast] [N1,N2,..]  hexagons, open form, at
 //                                                        1e4,1e5,1e6 (or the given N)
+//   --form closed: the scaling run in the closed form; --room-at-end: the completeness
+//   pass's first room search all at the end instead of behind the front (the A/B of
+//   Pack_params::room_behind; the packings are the same). "room (s)": that search's time
+//   on the packer's thread (part of the packing time).
 // The paper's setting: size uniform in [1.0, 1.2], rotation uniform in [0, 360), a square
 // box sized for about N particles. Each case runs in a child process so that its peak
 // RSS (VmHWM after packing) is its own. Verification: the packing is written as WKT,
@@ -43,8 +47,9 @@ long vm_hwm_bytes() {
 
 struct Result {
   long n = 0, overlapping = 0, outside = 0;
-  double time = 0, density = 0, verify_time = 0, rss = 0, side = 0;
+  double time = 0, density = 0, verify_time = 0, rss = 0, side = 0, room = 0;
 };
+bool g_room_behind = true;
 
 Result run_case(const Case& c, const std::string& form, long target, Kernel_mode k) {
   Pack_params p;
@@ -55,6 +60,7 @@ Result run_case(const Case& c, const std::string& form, long target, Kernel_mode
   p.method = form;
   p.seed = 1;
   p.max_particles = 100000000;
+  p.room_behind = g_room_behind;
   double mean_area = 0, wsum = 0;
   for (const auto& s : c.shapes) {
     mean_area += s.fraction * polygon_area(s.ref.view());
@@ -71,6 +77,7 @@ Result run_case(const Case& c, const std::string& form, long target, Kernel_mode
   r.rss = static_cast<double>(vm_hwm_bytes());
   r.n = static_cast<long>(pk.particles.count());
   r.time = pk.stats.time_s;
+  r.room = pk.stats.room_time_s;
   double area = 0;
   for (std::size_t i = 0; i < pk.particles.count(); ++i) area += polygon_area(pk.particles.poly(i));
   r.density = area / d.area();
@@ -92,6 +99,7 @@ Result isolated(const Case& c, const std::string& form, long target, Kernel_mode
   Result best = isolated_once(c, form, target, k);
   for (int i = 1; i < g_repeat; ++i) {
     const Result r = isolated_once(c, form, target, k);
+    if (r.time < best.time) best.room = r.room;
     best.time = std::min(best.time, r.time);
     best.verify_time = std::min(best.verify_time, r.verify_time);
   }
@@ -125,13 +133,13 @@ Shape_spec spec(const std::string& name, Shape s, double f = 1.0) {
 }
 
 void header() {
-  std::printf("| case | form | N | time (s) | us/particle | density | peak RSS B/particle | overlapping pairs | outside | verify (s) |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("| case | form | N | time (s) | us/particle | density | peak RSS B/particle | overlapping pairs | outside | verify (s) | room (s) |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
 }
 void row(const std::string& name, const std::string& form, const Result& r) {
-  std::printf("| %s | %s | %ld | %.3f | %.2f | %.4f | %.0f | %ld | %ld | %.2f |\n", name.c_str(), form.c_str(), r.n, r.time,
-              1e6 * r.time / std::max(1L, r.n), r.density, r.rss / std::max(1L, r.n), r.overlapping, r.outside,
-              r.verify_time);
+  std::printf("| %s | %s | %ld | %.3f | %.2f | %.4f | %.0f | %ld | %ld | %.2f | %.3f |\n", name.c_str(), form.c_str(), r.n,
+              r.time, 1e6 * r.time / std::max(1L, r.n), r.density, r.rss / std::max(1L, r.n), r.overlapping, r.outside,
+              r.verify_time, r.room);
   std::fflush(stdout);
 }
 
@@ -139,17 +147,20 @@ void row(const std::string& name, const std::string& form, const Result& r) {
 
 int main(int argc, char** argv) {
   bool scaling = false;
+  std::string form = "open";
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--scaling")) scaling = true;
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) g_repeat = std::max(1, std::atoi(argv[++i]));
+    else if (!std::strcmp(argv[i], "--form") && i + 1 < argc) form = argv[++i];
+    else if (!std::strcmp(argv[i], "--room-at-end")) g_room_behind = false;
     else args.push_back(argv[i]);
   }
   const long n = !scaling && !args.empty() ? std::atol(args[0].c_str()) : 1000000;
   const std::string km = args.size() > (scaling ? 0u : 1u) ? args[scaling ? 0 : 1] : "fast";
   const Kernel_mode k = parse_kernel_mode(km, "kernel");
-  std::printf("kernel %s, size U[1.0, 1.2], rotation U[0, 360), square box, one core, best of %d\n\n", km.c_str(),
-              g_repeat);
+  std::printf("kernel %s, size U[1.0, 1.2], rotation U[0, 360), square box, best of %d, room search %s\n\n",
+              km.c_str(), g_repeat, g_room_behind ? "behind the front" : "at the end");
   header();
   if (scaling) {
     const Case hex{"hexagon", {spec("hexagon", make_regular(6))}};
@@ -165,8 +176,8 @@ int main(int argc, char** argv) {
     }
     std::vector<Result> rs;
     for (long t : ns) {
-      rs.push_back(isolated(hex, "open", t, k));
-      row("hexagon", "open", rs.back());
+      rs.push_back(isolated(hex, form, t, k));
+      row("hexagon", form, rs.back());
     }
     for (std::size_t i = 1; i < rs.size(); ++i)
       std::printf("%stime(N=%ld)/time(N=%ld) = %.2f (N ratio %.2f)", i == 1 ? "\n" : ", ", rs[i].n, rs[i - 1].n,
@@ -184,7 +195,7 @@ int main(int argc, char** argv) {
                  spec("hexagon", make_regular(6), 0.2), spec("heptagon", make_regular(7), 0.2),
                  spec("octagon", make_regular(8), 0.2)}},
   };
-  for (const std::string form : {"open", "closed"})
-    for (const Case& c : cases) row(c.name, form, isolated(c, form, n, k));
+  for (const std::string f : {"open", "closed"})
+    for (const Case& c : cases) row(c.name, f, isolated(c, f, n, k));
   return 0;
 }

@@ -432,7 +432,9 @@ int cmd_pack(int argc, char** argv) {
                 {"interval_placements", st.interval_placements}, {"interval_fallbacks", st.interval_fallbacks},
                 {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap},
                 {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
-                {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s}};
+                {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s},
+                {"room_background_rounds", st.room_background_rounds},
+                {"room_background_evaluations", st.room_background_evaluations}};
   if (heuristic_method(sc.params.method)) {
     // Torres's efficiency: packed area over the container's (the domain's, or below the
     // last layer's top).

@@ -42,6 +42,7 @@ struct Cell {
   double g;     // clearance value at c (>= true g)
   double ub;    // upper bound of g over the cell
   int j;        // the particle nearest its centre (-1: none or the boundary), a hint for its children
+  int block = -1;  // find_room: the block (room_blocks) it lies in, -1 when searched from the root
   double upper() const { return ub; }
   bool operator<(const Cell& o) const {  // max-heap on the upper bound, then position
     if (upper() != o.upper()) return upper() < o.upper();
@@ -51,11 +52,22 @@ struct Cell {
 };
 
 // Root square over the domain's bounding box.
-Cell root(const Clearance_field& f) {
+void root_square(const Clearance_field& f, Vec2& c, double& half) {
   Vec2 lo, hi;
   f.locator().domain().bbox(lo, hi);
-  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
-  const Vec2 c = 0.5 * (lo + hi);
+  half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
+  c = 0.5 * (lo + hi);
+}
+// The centre of child k of the square (c, half): the one rule every search uses, so that
+// cells reached by different paths (rounds, restarts, the root) are the same doubles.
+Vec2 child_centre(Vec2 c, double half, int k) {
+  const double h = 0.5 * half;
+  return {c.x + (k & 1 ? h : -h), c.y + (k & 2 ? h : -h)};
+}
+Cell root(const Clearance_field& f) {
+  Vec2 c;
+  double half;
+  root_square(f, c, half);
   double g;
   int j = -1;
   const double ub = f.cell_bound(c, half, -HUGE_VAL, g, j);
@@ -94,20 +106,37 @@ double Clearance_field::eval(Vec2 q, double stop_below) const {
 // so its maximum over the square is at a corner. The latter prunes cells that the
 // nearest particle nearly covers, which the Lipschitz bound cannot; it is computed only
 // when the Lipschitz bound does not already prune (g >= stop_below).
-double Clearance_field::cell_bound(Vec2 q, double half, double stop_below, double& g, int& j) const {
-  g = eval(q, stop_below, j);
+// With prune_at, a corner's distance to j's nearest vertex (>= sd_j, no division) is
+// tried first: when all four are below prune_at the cell is pruned on them; otherwise
+// the exact corner distances decide, so the prune decision is the same either way.
+double Clearance_field::cell_bound(Vec2 q, double half, double stop_below, double& g, int& j, double prune_at,
+                                   double cap) const {
+  g = eval(q, stop_below, j, cap);
   double ub = g + half * std::sqrt(2.0) * (1 + 1e-15);
-  if (j >= 0 && g >= stop_below) {
+  if (j >= 0 && g >= stop_below && (prune_at == HUGE_VAL || !(ub < prune_at))) {
+    const Poly_view p = m_obs.poly(j);
+    auto corner = [&](int k) { return Vec2{q.x + (k & 1 ? half : -half), q.y + (k & 2 ? half : -half)}; };
+    if (prune_at < HUGE_VAL) {
+      double worst2 = 0;  // the largest over the corners of the squared nearest-vertex distance
+      for (int k = 0; k < 4; ++k) {
+        const Vec2 c = corner(k);
+        double d2 = HUGE_VAL;
+        for (int i = 0; i < p.n; ++i) d2 = std::min(d2, norm2(c - p[i]));
+        worst2 = std::max(worst2, d2);
+      }
+      const double m = std::sqrt(worst2) * (1 + 1e-15);
+      const double bound = m + 1e-13 * (m + half);
+      if (bound < prune_at) return std::min(ub, bound);
+    }
     double m = -HUGE_VAL;
-    for (int k = 0; k < 4 && m < ub; ++k)
-      m = std::max(m, signed_polygon_distance({q.x + (k & 1 ? half : -half), q.y + (k & 2 ? half : -half)}, m_obs.poly(j)));
+    for (int k = 0; k < 4 && m < ub; ++k) m = std::max(m, signed_polygon_distance(corner(k), p));
     // Rounding of the corner distances: a relative margin far above double's error.
     ub = std::min(ub, m + 1e-13 * (std::fabs(m) + half));
   }
   return ub;
 }
 
-double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
+double Clearance_field::eval(Vec2 q, double stop_below, int& nearest, double cap) const {
   // A hint (the parent cell's particle) is tried first: a child's centre usually lies
   // in the same particle, found without a grid query.
   const int hint = nearest;
@@ -164,7 +193,8 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest) const {
       best = db;
       nearest = -1;  // the boundary is nearest
     }
-    if (best < lim || lim >= m_loc.diameter()) return best;
+    // best >= lim: nothing nearer than lim, so g >= lim; past the cap that is all we need.
+    if (best < lim || lim >= m_loc.diameter() || best >= cap) return best;
     lim *= 4;
   }
 }
@@ -236,7 +266,7 @@ Empty_disc largest_empty_disc(const Clearance_field& f, double tolerance, long m
   auto children = [&](const Cell& top, Best& b, auto&& push) {
     const double h = 0.5 * top.half;
     for (int k = 0; k < 4; ++k) {
-      const Vec2 c{top.c.x + (k & 1 ? h : -h), top.c.y + (k & 2 ? h : -h)};
+      const Vec2 c = child_centre(top.c, top.half, k);
       // Below radius - half-diagonal a child can neither raise the radius nor survive.
       double g;
       int j = top.j;
@@ -312,7 +342,7 @@ bool Room_witness::holds(const Clearance_field& f, double threshold) const {
   if (half < 0) return false;
   double g;
   int j = -1;
-  return !(f.cell_bound(centre, half, threshold - half * std::sqrt(2.0) * (1 + 1e-15), g, j) < threshold);
+  return !(f.cell_bound(centre, half, threshold - half * std::sqrt(2.0) * (1 + 1e-15), g, j, threshold) < threshold);
 }
 
 double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
@@ -344,9 +374,9 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
     }
     const double h = 0.5 * cell.half;
     for (int k = 0; k < 4; ++k) {
-      const Vec2 p{cell.c.x + (k & 1 ? h : -h), cell.c.y + (k & 2 ? h : -h)};
+      const Vec2 p = child_centre(cell.c, cell.half, k);
       int jj = cell.j;
-      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj);
+      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold);
       q.push({p, h, g, b, jj});
       ++evals;
     }
@@ -355,34 +385,72 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
   return result;
 }
 
+int room_block_level(const Clearance_field& f, double threshold) {
+  Vec2 c;
+  double half;
+  root_square(f, c, half);
+  int level = 0;
+  while (level < 8 && half > 16 * threshold) {
+    half *= 0.5;
+    ++level;
+  }
+  return level;
+}
+
+std::vector<Room> room_blocks(const Clearance_field& f, int level) {
+  struct Square {
+    Vec2 c;
+    double half;
+    int ix, iy;
+  };
+  std::vector<Square> sq(1);
+  root_square(f, sq[0].c, sq[0].half);
+  sq[0].ix = sq[0].iy = 0;
+  for (int l = 0; l < level; ++l) {
+    std::vector<Square> next;
+    for (const Square& s : sq)
+      for (int k = 0; k < 4; ++k)
+        next.push_back({child_centre(s.c, s.half, k), 0.5 * s.half, 2 * s.ix + (k & 1), 2 * s.iy + (k >> 1 & 1)});
+    sq.swap(next);
+  }
+  std::vector<Room> out;
+  for (const Square& s : sq) out.push_back({s.c, 0, s.half, (s.iy << level) + s.ix});
+  return out;
+}
+
 std::vector<Room> find_room(const Clearance_field& f, double threshold, long* evaluations,
-                            const std::vector<Room>* restart) {
+                            const std::vector<Room>* restart, Room_search_control* control) {
+  const std::atomic<bool>* cancel = control ? control->cancel : nullptr;
+  // Rounds need only know whether g >= threshold (their rooms are evaluated again):
+  // empty space far from every particle is then not searched to its nearest one.
+  const double cap = control && control->round ? threshold : HUGE_VAL;
   const double resolution = room_resolution * threshold;
-  // Refines one cell's subtree; pruned cells stay pruned whatever the order, so the
-  // subtrees are independent and the result does not depend on how they are shared out.
-  // Refines one cell: room (kept), pruned, or four children pushed to `next`.
-  auto step = [&](const Cell& c, std::vector<Cell>& next, std::vector<Room>& out, long& evals) {
+  // One cell: room (kept, not refined), pruned, or its four children's centres handed to
+  // child(p, half, k). Pruned cells stay pruned whatever the order, so subtrees are
+  // independent and the result does not depend on how they are shared out.
+  auto split = [&](const Cell& c, std::vector<Room>& out, auto&& child) {
     if (c.g >= threshold) {
-      out.push_back({c.c, c.g, c.half});
+      out.push_back({c.c, c.g, c.half, c.block});
       return;
     }
     if (c.upper() < threshold || c.half < resolution) return;
-    const double h = 0.5 * c.half;
-    for (int k = 0; k < 4; ++k) {
-      const Vec2 p{c.c.x + (k & 1 ? h : -h), c.c.y + (k & 2 ? h : -h)};
-      // Below threshold - half-diagonal the child cannot reach the threshold: the
-      // evaluation may stop as soon as it knows that.
-      double g;
-      int j = c.j;
-      const double ub = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, j);
-      next.push_back({p, h, g, ub, j});
-      ++evals;
-    }
+    for (int k = 0; k < 4; ++k) child(child_centre(c.c, c.half, k), 0.5 * c.half, k);
   };
-  // Pruned cells stay pruned whatever the order, so subtrees are independent and the
-  // result does not depend on how they are shared out.
+  auto evaluate = [&](const Cell& parent, Vec2 p, double h, long& evals) -> Cell {
+    // Below threshold - half-diagonal the child cannot reach the threshold: the
+    // evaluation may stop as soon as it knows that.
+    double g;
+    int j = parent.j;
+    const double ub = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, j, threshold, cap);
+    ++evals;
+    return {p, h, g, ub, j, parent.block};
+  };
+  auto step = [&](const Cell& c, std::vector<Cell>& next, std::vector<Room>& out, long& evals) {
+    split(c, out, [&](Vec2 p, double h, int) { next.push_back(evaluate(c, p, h, evals)); });
+  };
   auto search = [&](std::vector<Cell> stack, std::vector<Room>& out, long& evals) {
-    while (!stack.empty()) {
+    for (long k = 0; !stack.empty(); ++k) {
+      if (cancel && (k & 255) == 0 && cancel->load(std::memory_order_relaxed)) return;
       const Cell c = stack.back();
       stack.pop_back();
       step(c, stack, out, evals);
@@ -391,14 +459,39 @@ std::vector<Room> find_room(const Clearance_field& f, double threshold, long* ev
   std::vector<Room> out;
   long evals = 0;
   std::vector<Cell> start;
-  if (restart) {
-    for (const Room& r : *restart) {
-      double g;
-      int j = -1;
-      const double ub = f.cell_bound(r.centre, r.half, -HUGE_VAL, g, j);
-      start.push_back({r.centre, r.half, g, ub, j});
-      ++evals;
+  auto restart_cell = [&](const Room& r) {
+    double g;
+    int j = -1;
+    const double ub = f.cell_bound(r.centre, r.half, -HUGE_VAL, g, j, HUGE_VAL, cap);
+    start.push_back({r.centre, r.half, g, ub, j, r.block});
+    ++evals;
+  };
+  const int blocks = control && restart ? control->block_level : -1;
+  if (blocks > 0) {
+    // From the root by the usual rules down to the block level; a block reached there is
+    // replaced by the cells of `restart` in it (its rounds' rooms: the same answer as
+    // searching it, see room_behind.h).
+    std::vector<std::vector<const Room*>> in_block(std::size_t(1) << (2 * blocks));
+    for (const Room& r : *restart) in_block[static_cast<std::size_t>(r.block)].push_back(&r);
+    struct Top {
+      Cell c;
+      int ix, iy;
+    };
+    std::vector<Top> level{{root(f), 0, 0}};
+    ++evals;
+    for (int l = 0; l < blocks; ++l) {
+      std::vector<Top> next;
+      for (const Top& t : level)
+        split(t.c, out, [&](Vec2 p, double h, int k) {
+          const int ix = 2 * t.ix + (k & 1), iy = 2 * t.iy + (k >> 1 & 1);
+          if (l + 1 < blocks) next.push_back({evaluate(t.c, p, h, evals), ix, iy});
+          else
+            for (const Room* r : in_block[static_cast<std::size_t>((iy << blocks) + ix)]) restart_cell(*r);
+        });
+      level.swap(next);
     }
+  } else if (restart) {
+    for (const Room& r : *restart) restart_cell(r);
   } else {
     start.push_back(root(f));
     ++evals;
@@ -414,12 +507,18 @@ std::vector<Room> find_room(const Clearance_field& f, double threshold, long* ev
   }
   std::vector<Room> out2;
   long evals2 = 0;
-  {
+  if (control && !control->parallel) {
+    search(std::move(level), out, evals);
+  } else {
     std::vector<Cell> a, b;
     for (std::size_t i = 0; i < level.size(); ++i) (i % 2 ? b : a).push_back(level[i]);
     std::thread t([&] { search(std::move(b), out2, evals2); });
     search(std::move(a), out, evals);
     t.join();
+  }
+  if (cancel && cancel->load()) {
+    control->cancelled = true;
+    return {};
   }
   out.insert(out.end(), out2.begin(), out2.end());
   evals += evals2;

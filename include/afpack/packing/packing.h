@@ -26,6 +26,10 @@ struct Pack_params {
   /// exact kernel: each placement is tried in interval arithmetic first, with the same
   /// result bit for bit (false: Epeck throughout; the tests' oracle for that claim).
   bool interval_first = true;
+  /// Front forms: the completeness pass's first room search runs behind the front on a
+  /// second core (with 2+ cores), with the same result (false: all of it at the end; the
+  /// tests' oracle for that claim).
+  bool room_behind = true;
   /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" or "density" heuristic.
   std::string method = "closed";
   std::uint64_t seed = 1;
@@ -103,6 +107,8 @@ struct Pack_stats {
   long room_evaluations = 0;    ///< clearance evaluations of those searches
   long room_reuses = 0;         ///< heuristics: room floors kept, their witness cell still holding
   double room_time_s = 0;       ///< time in those searches (part of time_s)
+  long room_background_rounds = 0;       ///< completeness pass: rounds of its first search run behind the front
+  long room_background_evaluations = 0;  ///< ... their clearance evaluations (on the idle core; vary with timing)
   bool room_left = false;       ///< the pass gave up with room left (should never happen)
   bool time_limited = false;    ///< stopped by Pack_params::time_limit_s
   long list_polygons = 0;       ///< heuristics: polygons in the list(s)

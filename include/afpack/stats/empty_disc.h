@@ -8,6 +8,7 @@
 // margin (1e-12 of the coordinates' magnitude), so [radius, upper] certainly holds
 // the true largest radius.
 #pragma once
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -41,12 +42,16 @@ class Clearance_field {
   /// (outside the domain: capped at a few cells below zero).
   double eval(Vec2 q, double stop_below = -HUGE_VAL) const;
   /// The same, with the particle that attains it (-1: the boundary, or none); `nearest`
-  /// comes in as a hint (a particle likely to contain q, or -1).
-  double eval(Vec2 q, double stop_below, int& nearest) const;
+  /// comes in as a hint (a particle likely to contain q, or -1). Where g >= cap, the
+  /// value may be any one in [cap, g] (for callers that only compare it with cap).
+  double eval(Vec2 q, double stop_below, int& nearest, double cap = HUGE_VAL) const;
   /// An upper bound of g over the square of centre q and half side `half`, and g and j
   /// as eval(q, stop_below, j) sets them. Where g < stop_below the bound is the
-  /// Lipschitz one only (the caller prunes such a cell anyway).
-  double cell_bound(Vec2 q, double half, double stop_below, double& g, int& j) const;
+  /// Lipschitz one only (the caller prunes such a cell anyway). With prune_at (callers
+  /// that only ask "is the bound below prune_at?") a cheaper, weaker bound may be
+  /// returned when it already answers yes; the answer is the same as without it.
+  double cell_bound(Vec2 q, double half, double stop_below, double& g, int& j, double prune_at = HUGE_VAL,
+                    double cap = HUGE_VAL) const;
   const Domain_locator& locator() const { return m_loc; }
 
  private:
@@ -83,6 +88,7 @@ struct Room {
   Vec2 centre;
   double clearance;  ///< g(centre) >= the threshold asked for
   double half;       ///< half side of the search cell it was found in
+  int block = -1;    ///< the block (room_blocks) its cell lies in; -1: searched from the root
 };
 
 /// Relative resolution of find_room: cells whose half-diagonal is below this times the
@@ -97,8 +103,31 @@ constexpr double room_resolution = 1e-4;
 /// `restart`: search only the cells of an earlier search's room. g only falls as
 /// particles are added, so every cell that search pruned stays without room: a later
 /// search over the same field need not look there again.
+/// `control` (optional): one thread instead of two (a search running beside the packer),
+/// and a flag polled every 256 cells that abandons the search (`cancelled` is then set
+/// and the result is incomplete: the caller must not use it). With block_level > 0 and
+/// `restart`: the search runs from the root by the usual rules down to that level, and
+/// each block it reaches there is replaced by the restart cells in that block (blocks
+/// searched on their own, in rounds, from room_blocks: see room_behind.h).
+struct Room_search_control {
+  bool parallel = true;
+  const std::atomic<bool>* cancel = nullptr;
+  bool cancelled = false;
+  int block_level = -1;
+  /// A background round: the rooms' clearances are only known to be >= threshold (the
+  /// next search evaluates them again).
+  bool round = false;
+};
 std::vector<Room> find_room(const Clearance_field& g, double threshold, long* evaluations = nullptr,
-                            const std::vector<Room>* restart = nullptr);
+                            const std::vector<Room>* restart = nullptr, Room_search_control* control = nullptr);
+
+/// The squares of the search tree at `level` below the root (4^level, with the search's
+/// own arithmetic), each its own block, as restart cells for find_room.
+std::vector<Room> room_blocks(const Clearance_field& g, int level);
+/// The block level of background rounds: squares of half side <= 16 threshold (so that a
+/// block whose centre is still empty, which a round reports without refining, is a few
+/// dozen particles), at most 8 levels below the root.
+int room_block_level(const Clearance_field& g, double threshold);
 
 /// A lower bound of the height -dot(p, down) over the points p of the square around the
 /// box [lo, hi] whose clearance is >= threshold; +inf if there is none. Best-first over

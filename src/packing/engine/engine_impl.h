@@ -134,6 +134,7 @@ class Placement_engine {
   std::vector<Boundary_segment> m_segs;
   std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
   std::unique_ptr<Domain_locator> m_loc;  // boundary segments binned, local exact point location
+  std::size_t m_max_verts = 0;            // the most vertices one particle can have
   Particle_grid m_grid;
   double m_rmax = 0;
   double m_dom_mag = 0;  // largest coordinate magnitude of the domain
@@ -165,6 +166,7 @@ std::size_t Placement_engine<K>::init_engine() {
   const std::size_t np = static_cast<std::size_t>(std::min(most, 2e8));
   std::size_t nv = 0;
   for (const auto& sh : m_p.particles.shapes) nv = std::max<std::size_t>(nv, sh.random_min > 0 ? sh.random_max : sh.ref.v.size());
+  m_max_verts = nv;
   m_out.particles.reserve(np, np * nv);
   return np;
 }

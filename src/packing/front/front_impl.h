@@ -23,6 +23,7 @@
 
 #include "../engine/engine_impl.h"
 #include "../inner_centre.h"
+#include "afpack/packing/room_behind.h"
 #include "afpack/stats/empty_disc.h"
 
 namespace afpack::detail {
@@ -34,7 +35,7 @@ class Front_packer : Placement_engine<K> {
       E::near_segments, E::crosses, E::contained, E::line_distance, E::touches_by_construction, E::inner_normal,
       E::overlapped, E::repair, E::certify, E::accept, E::out_of_time;
   using E::m_dom, E::m_p, E::m_src, E::m_out, E::m_scratch, E::m_pd, E::m_pe, E::m_tmp, E::m_segs_near, E::m_over,
-      E::m_segs, E::m_seg_pts, E::m_loc, E::m_grid, E::m_dom_mag, E::m_ib_pieces, E::m_ib_ref;
+      E::m_segs, E::m_seg_pts, E::m_loc, E::m_grid, E::m_dom_mag, E::m_ib_pieces, E::m_ib_ref, E::m_max_verts;
 
  public:
   Front_packer(const Domain& dom, const Pack_params& p) : E(dom, p) {}
@@ -183,11 +184,16 @@ class Front_packer : Placement_engine<K> {
   /// Completeness pass: a new front at the first point with room left (an empty disc of
   /// at least the smallest circumradius); false when there is none.
   bool reseed(Candidate& cand);
+  /// Stops the background room search (letting its round finish unless `cancel`), puts
+  /// its counts in the report; its field, last rooms and the control to restart them.
+  std::unique_ptr<Clearance_field> end_behind(std::vector<Room>& rooms, bool& valid, Room_search_control& control,
+                                              bool cancel);
 
   std::vector<int> m_walls;
   std::vector<unsigned> m_mark;  // per particle: == m_stamp when in m_over
   unsigned m_stamp = 0;
   std::unique_ptr<Clearance_field> m_field;  // completeness pass: clearance over the particles
+  std::unique_ptr<Room_behind_front> m_behind;  // its first search, run behind the front (2+ cores)
   std::vector<Room> m_room;                  // room points of the last sweep
   std::size_t m_room_next = 0;               // the next one to try
   Vec2 m_c0;          // Eq. 17 centre
@@ -279,6 +285,9 @@ Packing Front_packer<K>::run() {
   m_lowest = m_p.open_order == "lowest";
   m_nodes.reserve(np + 64);
   advise_huge_pages(m_nodes.data(), m_nodes.capacity() * sizeof(Node));
+  if (m_p.room_behind && std::thread::hardware_concurrency() >= 2)
+    m_behind = std::make_unique<Room_behind_front>(*m_loc, 2 * m_src.max_radius(), smallest_circumradius(m_p.particles),
+                                                   m_max_verts);
 
   bool started = false;
   if (m_p.max_particles > 0) {
@@ -365,6 +374,7 @@ Packing Front_packer<K>::run() {
         fitted = fitted || d < 0 || e < 0;  // touches P0 or a wall by construction
         instance(cand, c, m_tmp);
         accept(cand, c, fitted);
+        if (m_behind) m_behind->poll(m_out.particles);
         const int n = new_node(static_cast<int>(m_out.particles.count()) - 1);
         // Normally n goes between d and e. A particle placed against a front particle and
         // a wall that is itself on the front bridges them: the nodes between go (as in
@@ -446,6 +456,12 @@ Packing Front_packer<K>::run() {
     }
     if (!reseed(cand)) break;
     started = true;
+  }
+  if (m_behind) {  // not needed (the particle limit or the time limit came first): stopped
+    std::vector<Room> unused;
+    bool valid = false;
+    Room_search_control control;
+    end_behind(unused, valid, control, true);
   }
   m_out.stats.interval_placements = m_scratch.interval_tries;
   m_out.stats.interval_fallbacks = m_scratch.interval_fallbacks;

@@ -130,13 +130,35 @@ bool Front_packer<K>::seed_front(Candidate& cand, Vec2 c0, double room) {
 }
 
 template <class K>
+std::unique_ptr<Clearance_field> Front_packer<K>::end_behind(std::vector<Room>& rooms, bool& valid,
+                                                             Room_search_control& control, bool cancel) {
+  std::unique_ptr<Clearance_field> field = m_behind->finish(rooms, valid, cancel);
+  control = m_behind->final_control();
+  m_out.stats.room_background_rounds = m_behind->rounds();
+  m_out.stats.room_background_evaluations = m_behind->evaluations();
+  m_behind.reset();
+  return field;
+}
+
+template <class K>
 bool Front_packer<K>::reseed(Candidate& cand) {
   const double T = smallest_circumradius(m_p.particles);
   const auto& ps = m_out.particles;
   auto obstacles = [&] {
     return Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()};
   };
-  if (!m_field) m_field = std::make_unique<Clearance_field>(*m_loc, 2 * m_src.max_radius());
+  // The first search may restart from the rooms the background rounds left (see
+  // room_behind.h): the same answer, most of the work already done on the other core.
+  std::vector<Room> behind;
+  bool behind_valid = false;
+  Room_search_control behind_control;
+  if (!m_field) {
+    if (m_behind) {
+      m_field = end_behind(behind, behind_valid, behind_control, false);
+    } else {
+      m_field = std::make_unique<Clearance_field>(*m_loc, 2 * m_src.max_radius());
+    }
+  }
   for (;;) {
     while (m_room_next < m_room.size()) {
       const Room r = m_room[m_room_next++];
@@ -173,7 +195,11 @@ bool Front_packer<K>::reseed(Candidate& cand) {
     long evals = 0;
     // After the first search only its room cells can still hold room.
     const std::vector<Room> last = std::move(m_room);
-    m_room = find_room(*m_field, T, &evals, m_out.stats.room_sweeps > 1 ? &last : nullptr);
+    // The first sweep restarts from the background rounds' rooms if there are any (the
+    // same rooms as from the root: room_behind.h), later ones from the last sweep's.
+    if (behind_valid) m_room = find_room(*m_field, T, &evals, &behind, &behind_control);
+    else m_room = find_room(*m_field, T, &evals, m_out.stats.room_sweeps > 1 ? &last : nullptr);
+    behind_valid = false;
     m_out.stats.room_time_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     m_room_next = 0;
     m_out.stats.room_evaluations += evals;
