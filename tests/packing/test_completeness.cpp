@@ -489,7 +489,9 @@ TEST(TimeLimit, HoldsAcrossReseeds) {
   const Packing pk = pack(s.domain, s.params);
   if (all.stats.time_s < 0.1) GTEST_SKIP() << "the full packing took only " << all.stats.time_s << " s here";
   EXPECT_TRUE(pk.stats.time_limited);
-  EXPECT_LT(pk.stats.time_s, 0.1);
+  // A room sweep is not interrupted: the bound is a few sweeps past the limit, relative
+  // to the machine (under ASan everything here is about 15 times slower).
+  EXPECT_LT(pk.stats.time_s, std::max(0.1, 0.05 * all.stats.time_s));
   EXPECT_LT(pk.particles.count(), all.particles.count());
   const Verify_report r = verify_packing(s.domain, parse_wkt_particles(particles_wkt(pk.particles), "mem"));
   EXPECT_TRUE(r.certified());
