@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "afpack/geometry/contact.h"
 #include "afpack/geometry/gjk.h"
@@ -19,6 +20,43 @@ namespace afpack {
 
 namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;  // exact predicates only
+
+// What one pass over particles [begin, end) found. The two halves of a large packing are
+// checked on two threads and merged in index order, so the report (its first notes
+// included) is the one a single pass gives.
+struct Tally {
+  long overlapping = 0, outside = 0, touching = 0;
+  double max_penetration = 0, min_gap = -1;
+  std::vector<std::string> notes;  // the first 10
+  void note(const std::string& s) {
+    if (notes.size() < 10) notes.push_back(s);
+  }
+  void gap(double g) {
+    if (min_gap < 0 || g < min_gap) min_gap = g;
+  }
+};
+
+template <class F>
+void two_halves(std::size_t n, Verify_report& r, F&& pass) {
+  Tally a, b;
+  const std::size_t mid = n < 20000 ? n : n / 2;  // small packings: one thread
+  if (mid < n) {
+    std::thread t([&] { pass(mid, n, b); });
+    pass(0, mid, a);
+    t.join();
+  } else {
+    pass(0, n, a);
+  }
+  for (const Tally* x : {&a, &b}) {
+    r.overlapping_pairs += x->overlapping;
+    r.outside += x->outside;
+    r.touching_pairs += x->touching;
+    r.max_penetration = std::max(r.max_penetration, x->max_penetration);
+    if (x->min_gap >= 0 && (r.min_gap < 0 || x->min_gap < r.min_gap)) r.min_gap = x->min_gap;
+    for (const std::string& s : x->notes)
+      if (r.violations.size() < 10) r.violations.push_back(s);
+  }
+}
 
 // A point strictly inside the convex polygon p, certified with exact orientation.
 bool interior_point(Poly_view p, Vec2& out) {
@@ -165,49 +203,55 @@ Verify_report verify_packing(const Domain& domain, std::vector<Vec2> verts_in, c
   const Domain_locator loc(domain, rmax > 0 ? 2 * rmax : 1e-3 * norm(hi - lo));
   const auto& segs = loc.segments();
   const Segment_grid& sg = loc.grid();
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!ok[i]) continue;
-    const Poly_view v = ps[i];
-    bool out = false;
-    sg.query(centre[i], rad[i], [&](int s) {
-      if (out) return;
-      const Vec2 two[2] = {segs[s].a, segs[s].b};
-      if (polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap) out = true;
-    });
-    Vec2 q;
-    if (!out && (!interior_point(v, q) || loc.side(q) <= 0)) out = true;
-    if (out) {
-      ++r.outside;
-      note("particle " + std::to_string(i + 1) + " is not inside the domain");
+  two_halves(n, r, [&](std::size_t begin, std::size_t end, Tally& t) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!ok[i]) continue;
+      const Poly_view v = ps[i];
+      bool out = false;
+      sg.query(centre[i], rad[i], [&](int s) {
+        if (out) return;
+        const Vec2 two[2] = {segs[s].a, segs[s].b};
+        if (polygon_contact<K>(v, Poly_view{two, 2}) == Contact_state::overlap) out = true;
+      });
+      Vec2 q;
+      if (!out && (!interior_point(v, q) || loc.side(q) <= 0)) out = true;
+      if (out) {
+        ++t.outside;
+        t.note("particle " + std::to_string(i + 1) + " is not inside the domain");
+      }
     }
-  }
-  // Pairs through a grid of centres; each pair is tested once (j < i).
+  });
+  // Pairs through a grid of centres; each pair is tested once (j < i), in the order a
+  // grid filled particle by particle visits them.
   Particle_grid g;
   g.init(lo, hi, std::max(2 * rmax, 1e-300), std::max<std::int64_t>(1 << 16, 4 * (std::int64_t)n));
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!ok[i]) continue;
-    const Poly_view v = ps[i];
-    g.query(centre[i], rad[i] + rmax, [&](int j) {
-      const double rr = rad[i] + rad[j];
-      if (norm2(centre[j] - centre[i]) > rr * rr) return;
-      const Poly_view w = ps[j];
-      const Contact_state st = polygon_contact<K>(v, w);
-      if (st == Contact_state::overlap) {
-        ++r.overlapping_pairs;
-        r.max_penetration = std::max(r.max_penetration, penetration_depth(v, w));
-        note("particles " + std::to_string(j + 1) + " and " + std::to_string(i + 1) + " overlap");
-      } else if (st == Contact_state::touch) {
-        ++r.touching_pairs;
-      } else {
-        // GJK is accurate for clear gaps; near zero it reports contact, so the gap of an
-        // exactly separated pair is then measured vertex-to-edge in long double.
-        const Gjk_result gr = gjk_distance(v, w);
-        const double g = (!gr.overlap && gr.distance > 1e-9 * (rad[i] + rad[j])) ? gr.distance : vertex_edge_gap(v, w);
-        if (r.min_gap < 0 || g < r.min_gap) r.min_gap = g;
-      }
-    });
-    g.insert(static_cast<int>(i), centre[i]);
-  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (ok[i]) g.insert(static_cast<int>(i), centre[i]);
+  two_halves(n, r, [&](std::size_t begin, std::size_t end, Tally& t) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!ok[i]) continue;
+      const Poly_view v = ps[i];
+      g.query(centre[i], rad[i] + rmax, [&](int j) {
+        if (static_cast<std::size_t>(j) >= i) return;
+        const double rr = rad[i] + rad[j];
+        if (norm2(centre[j] - centre[i]) > rr * rr) return;
+        const Poly_view w = ps[j];
+        const Contact_state st = polygon_contact<K>(v, w);
+        if (st == Contact_state::overlap) {
+          ++t.overlapping;
+          t.max_penetration = std::max(t.max_penetration, penetration_depth(v, w));
+          t.note("particles " + std::to_string(j + 1) + " and " + std::to_string(i + 1) + " overlap");
+        } else if (st == Contact_state::touch) {
+          ++t.touching;
+        } else {
+          // GJK is accurate for clear gaps; near zero it reports contact, so the gap of an
+          // exactly separated pair is then measured vertex-to-edge in long double.
+          const Gjk_result gr = gjk_distance(v, w);
+          t.gap((!gr.overlap && gr.distance > 1e-9 * (rad[i] + rad[j])) ? gr.distance : vertex_edge_gap(v, w));
+        }
+      });
+    }
+  });
   // Largest empty disc, over the convex particles (the others were counted as faults).
   {
     const auto t1 = std::chrono::steady_clock::now();

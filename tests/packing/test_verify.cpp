@@ -83,3 +83,32 @@ TEST(Verify, WrittenWktReadsBackToTheSameDoubles) {
   ASSERT_EQ(db.regions[0].holes.size(), 1u);
   for (std::size_t k = 0; k < d.regions[0].holes[0].size(); ++k) EXPECT_TRUE(db.regions[0].holes[0][k] == d.regions[0].holes[0][k]);
 }
+
+// A packing large enough for the verifier's two threads (each checks half of the
+// particles), with a known answer: 200 x 200 unit squares filling a box touch along 79 600
+// edges and at 79 202 corners; a copy of an interior square in each half overlaps exactly
+// its original and touches its 8 neighbours; one square lies outside. The notes come in
+// index order, as one pass gives them.
+TEST(Verify, LargePackingsAreCheckedOnTwoThreadsWithTheKnownAnswer) {
+  Domain d = parse_wkt_domain("POLYGON((0 0, 200 0, 200 200, 0 200, 0 0))", "t");
+  d.validate("t");
+  std::vector<Ring> lattice;
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) lattice.push_back(sq(x, y));
+  std::vector<Ring> ps(lattice.begin(), lattice.begin() + 300);
+  ps.push_back(lattice[250]);  // index 300 (first half): a copy of (50, 1)
+  ps.insert(ps.end(), lattice.begin() + 300, lattice.end());
+  ps.push_back(lattice[30050]);  // index 40001 (second half): a copy of (50, 150), at index 30051
+  ps.push_back(sq(300, 300));    // index 40002: outside
+  const Verify_report r = verify_packing(d, ps);
+  EXPECT_EQ(r.particles, 40003);
+  EXPECT_EQ(r.overlapping_pairs, 2);
+  EXPECT_EQ(r.touching_pairs, 79600 + 79202 + 16);
+  EXPECT_EQ(r.outside, 1);
+  EXPECT_EQ(r.nonconvex, 0);
+  EXPECT_DOUBLE_EQ(r.max_penetration, 1.0);
+  EXPECT_EQ(r.min_gap, -1);
+  const std::vector<std::string> want{"particle 40003 is not inside the domain", "particles 251 and 301 overlap",
+                                      "particles 30052 and 40002 overlap"};
+  EXPECT_EQ(r.violations, want);
+}
