@@ -1,0 +1,162 @@
+// The completeness pass's room search behind the front (room_behind.h): rounds
+// restarted from each other's rooms report what the search from the root reports, the
+// background thread included, and a packing is the same with it or without. Not in the
+// slow label, so the sanitized build runs the thread too.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <thread>
+
+#include "afpack/domain/locator.h"
+#include "afpack/io/outputs.h"
+#include "afpack/packing/particle_source.h"
+#include "afpack/packing/room_behind.h"
+#include "afpack/scene/scene.h"
+#include "afpack/stats/empty_disc.h"
+
+using namespace afpack;
+
+namespace {
+const std::string src = AFPACK_SOURCE_DIR;
+}  // namespace
+
+// The completeness pass's first room search runs behind the front, round after round,
+// each restarted from the last one's rooms (room_behind.h). The claim: over the final
+// particles, the last restart reports exactly the cells the search from the root does.
+// Oracle: the root search itself. Packings with room left (particles around three points
+// and a strip removed) and without; rounds from a single particle up.
+namespace {
+
+Particle_set without_discs(const Particle_set& ps, const std::vector<std::pair<Vec2, double>>& holes) {
+  Particle_set q;
+  for (std::size_t i = 0; i < ps.count(); ++i) {
+    bool keep = true;
+    for (const auto& [c, r] : holes) keep = keep && norm(ps.center[i] - c) > r;
+    if (keep) q.add(ps.poly(i), ps.center[i], ps.size[i], ps.angle_deg[i], ps.shape[i], ps.fitted[i], ps.radius[i]);
+  }
+  return q;
+}
+
+Obstacles prefix(const Particle_set& ps, std::size_t n) {
+  return {ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), n};
+}
+
+void expect_same_rooms(const std::vector<Room>& a, const std::vector<Room>& b, const std::string& what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].centre.x, b[i].centre.x) << what << " room " << i;
+    EXPECT_EQ(a[i].centre.y, b[i].centre.y) << what << " room " << i;
+    EXPECT_EQ(a[i].clearance, b[i].clearance) << what << " room " << i;
+    EXPECT_EQ(a[i].half, b[i].half) << what << " room " << i;
+  }
+}
+
+}  // namespace
+
+TEST(RoomSearch, RestartedRoundsReportTheRootSearchesRooms) {
+  for (const char* scene : {"paper/ib_horseshoe.json", "hard/l_shape.json", "bench_box200.json"}) {
+    Scene s = load_scene(src + "/data/" + scene);
+    s.params.kernel = Kernel_mode::fast;
+    s.params.max_particles = 20000;
+    const Packing pk = pack(s.domain, s.params);
+    Vec2 lo, hi;
+    s.domain.bbox(lo, hi);
+    const double T = smallest_circumradius(s.params.particles);
+    double rmax = 0;
+    for (float r : pk.particles.radius) rmax = std::max(rmax, static_cast<double>(r));
+    const Domain_locator loc(s.domain, 2 * rmax);
+    const Vec2 mid = 0.5 * (lo + hi);
+    for (bool holes : {false, true}) {
+      const Particle_set ps = holes ? without_discs(pk.particles, {{mid, 3 * T},
+                                                                   {lo + 0.25 * (hi - lo), 2.2 * T},
+                                                                   {Vec2{mid.x, lo.y + 0.8 * (hi.y - lo.y)}, 1.6 * T}})
+                                    : pk.particles;
+      const std::size_t n = ps.count();
+      Clearance_field root_field(loc, 2 * rmax);
+      root_field.update(prefix(ps, n));
+      const std::vector<Room> want = find_room(root_field, T);
+      if (holes) {
+        EXPECT_FALSE(want.empty()) << scene;
+      }
+      for (const std::vector<std::size_t>& rounds :
+           {std::vector<std::size_t>{n / 2}, std::vector<std::size_t>{1, n / 8, n / 3, n - 1},
+            std::vector<std::size_t>{0, 5, n / 4, n / 2, 3 * n / 4, n}}) {
+        // Rounds from the root, or (as the background runs them) from the blocks, the
+        // levels above searched at the end.
+        for (int level : {-1, 1, room_block_level(root_field, T)}) {
+          Clearance_field f(loc, 2 * rmax);
+          std::vector<Room> rooms = level >= 0 ? room_blocks(f, level) : std::vector<Room>{};
+          bool valid = level >= 0;
+          for (std::size_t k : rounds) {
+            f.update(prefix(ps, k));
+            const std::vector<Room> last = rooms;
+            Room_search_control single;
+            single.parallel = false;  // as the background thread runs it
+            single.round = true;
+            rooms = find_room(f, T, nullptr, valid ? &last : nullptr, &single);
+            valid = true;
+          }
+          f.update(prefix(ps, n));
+          const std::vector<Room> last = rooms;
+          Room_search_control at_end;
+          at_end.block_level = level;
+          expect_same_rooms(find_room(f, T, nullptr, &last, &at_end), want,
+                            std::string(scene) + (holes ? " with holes" : "") + ", " + std::to_string(rounds.size()) +
+                                " rounds, block level " + std::to_string(level));
+        }
+      }
+    }
+  }
+}
+
+// The same through the background thread itself (Room_behind_front), fed as the packer
+// feeds it, whatever rounds it gets through; and a packing is the same with it or without.
+TEST(RoomSearch, BehindTheFrontFindsTheSameRoomsAndChangesNoPacking) {
+  Scene s = load_scene(src + "/data/bench_box200.json");
+  const double T = smallest_circumradius(s.params.particles);
+  for (const char* method : {"closed", "open"}) {
+    s.params.method = method;
+    s.params.room_behind = false;
+    const Packing at_end = pack(s.domain, s.params);
+    s.params.room_behind = true;
+    const Packing behind = pack(s.domain, s.params);
+    EXPECT_EQ(particles_wkt(at_end.particles), particles_wkt(behind.particles)) << method;
+    EXPECT_EQ(at_end.stats.reseeds, behind.stats.reseeds) << method;
+    EXPECT_EQ(at_end.stats.room_background_rounds, 0) << method;
+    if (std::thread::hardware_concurrency() >= 2) {
+      EXPECT_GT(behind.stats.room_background_rounds, 0) << method;
+    }
+    EXPECT_GT(at_end.particles.count(), 2 * Room_behind_front::batch) << method;
+
+    double rmax = 0;
+    for (float r : at_end.particles.radius) rmax = std::max(rmax, static_cast<double>(r));
+    const Domain_locator loc(s.domain, 2 * rmax);
+    Vec2 lo, hi;
+    s.domain.bbox(lo, hi);
+    const Particle_set ps = without_discs(at_end.particles, {{0.5 * (lo + hi), 4 * T}, {lo + 0.1 * (hi - lo), 3 * T}});
+    Clearance_field root_field(loc, 2 * rmax);
+    root_field.update(prefix(ps, ps.count()));
+    const std::vector<Room> want = find_room(root_field, T);
+    EXPECT_FALSE(want.empty());
+    Room_behind_front rb(loc, 2 * rmax, T, 6);
+    Particle_set grow;
+    grow.reserve(ps.count() + 1, ps.verts.size() + 64);  // poll() stops the rounds before a push could move the arrays
+    for (std::size_t i = 0; i < ps.count(); ++i) {
+      grow.add(ps.poly(i), ps.center[i], ps.size[i], ps.angle_deg[i], ps.shape[i], ps.fitted[i], ps.radius[i]);
+      rb.poll(grow);
+    }
+    std::vector<Room> rooms;
+    bool valid = false;
+    std::unique_ptr<Clearance_field> f = rb.finish(rooms, valid);
+    f->update(prefix(grow, grow.count()));
+    if (std::thread::hardware_concurrency() >= 2) {
+      EXPECT_TRUE(valid);
+    }
+    Room_search_control last_search = rb.final_control();
+    expect_same_rooms(valid ? find_room(*f, T, nullptr, &rooms, &last_search) : find_room(*f, T), want,
+                      std::string(method) + " behind");
+  }
+}
+
