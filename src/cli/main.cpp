@@ -430,6 +430,7 @@ int cmd_pack(int argc, char** argv) {
                 {"front_updates", st.front_updates}, {"dead_segments", st.dead_segments},
                 {"rounding_repairs", st.rounding_repairs}, {"exact_handoffs", st.exact_handoffs},
                 {"interval_placements", st.interval_placements}, {"interval_fallbacks", st.interval_fallbacks},
+                {"loci_built", st.loci_built}, {"loci_reused", st.loci_reused},
                 {"resampled", st.resampled},         {"iteration_cap", st.iteration_cap},
                 {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
                 {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s},

@@ -183,12 +183,41 @@ std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, 
   if (eseg && !dseg) re = detail::nearest_on_segment(e.poly[0], e.poly[1], rd);
   const bool side_rule = !(dseg && eseg) && !(rd == re);
   const P prd(rd.x, rd.y), pre(re.x, re.y);
+  // Each locus from the cache of the last two if the same element and offsets made it
+  // (the same points: merge_locus is deterministic), else built into the other slot.
   thread_local detail::Negated_shape<K> nb;  // -B once for both loci
-  nb.prepare(shape);
-  detail::merge_locus<K>(d.poly, nb, scratch.locus_d);
-  detail::merge_locus<K>(e.poly, nb, scratch.locus_e);
-  detail::boundary_intersections<K>(scratch.locus_d, scratch.locus_e, scratch.candidates, side_rule ? &prd : nullptr,
-                                    side_rule ? &pre : nullptr);
+  bool prepared = false;
+  auto same = [](const std::vector<Vec2>& v, Poly_view p) {
+    return static_cast<int>(v.size()) == p.n && std::equal(v.begin(), v.end(), p.p, [](Vec2 a, Vec2 b) {
+             return a.x == b.x && a.y == b.y;
+           });
+  };
+  auto find = [&](Poly_view a) {
+    // Not under Epeck: a lazy point whose exact value an earlier call computed has a
+    // tighter approximation, which could round a later candidate differently.
+    if (std::is_same<K, CGAL::Epeck>::value) return -1;
+    for (int k = 0; k < 2; ++k)
+      if (same(scratch.cache[k].element, a) && same(scratch.cache[k].shape, shape)) return k;
+    return -1;
+  };
+  auto build = [&](int k, Poly_view a) {
+    if (!prepared) nb.prepare(shape);
+    prepared = true;
+    auto& c = scratch.cache[k];
+    // Keyed only once complete: the interval kernel's merge may throw half way (exact
+    // mode then repeats the placement with Epeck), and a half-built locus must not match.
+    c.element.clear();
+    detail::merge_locus<K>(a, nb, c.locus);
+    c.element.assign(a.p, a.p + a.n);
+    c.shape.assign(shape.p, shape.p + shape.n);
+    ++scratch.loci_built;
+  };
+  int kd = find(d.poly), ke = find(e.poly);
+  scratch.loci_reused += (kd >= 0) + (ke >= 0);
+  if (kd < 0) build(kd = ke == 0 ? 1 : 0, d.poly);
+  if (ke < 0 && (ke = find(e.poly)) < 0) build(ke = 1 - kd, e.poly);
+  detail::boundary_intersections<K>(scratch.cache[kd].locus, scratch.cache[ke].locus, scratch.candidates,
+                                    side_rule ? &prd : nullptr, side_rule ? &pre : nullptr);
   auto orient = K().orientation_2_object();
   auto inner = [&](const Element& el, const P& c) -> bool {
     if (el.kind != Element::Kind::segment) return true;

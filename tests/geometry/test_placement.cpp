@@ -233,3 +233,59 @@ TEST(Placement, IntervalFirstRoundsAsEpeckBitForBit) {
   EXPECT_LT(generic_fallbacks, compared / 20);  // generic inputs are decided on intervals
   EXPECT_GT(on.interval_fallbacks, generic_fallbacks);  // the lattice needs Epeck: the fallback ran
 }
+
+// Issue 12: the scratch keeps the last two loci and reuses one when the next placement
+// shares an element (a front update, the next front segment). A placement with a reused
+// scratch must equal one with a fresh scratch, bit for bit, in every kernel, also in exact
+// mode's interval-first path where a half-built interval locus is abandoned (a square
+// lattice, whose shared edges make the intervals undecided).
+template <class K>
+void reuse_matches_fresh(long& reused) {
+  Rng rng(7);
+  Placement_scratch<K> kept;
+  std::vector<std::vector<Vec2>> polys;
+  std::vector<Vec2> refs;
+  const Shape sq = make_regular(4);
+  const double w = std::sqrt(2.0);
+  for (int i = 0; i < 6; ++i) {  // a row of lattice squares, then random neighbours
+    const Vec2 c{w * i, 0};
+    polys.push_back(convex_hull_exact(instance(sq, 1.0, 0.7853981633974483, c)));
+    refs.push_back(c);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const Vec2 c{1.5 * i, 1.6 + 0.3 * rng.uniform01()};
+    polys.push_back(convex_hull_exact(instance(make_random_convex(3 + (int)rng.below(7), rng), 0.7, 6.28 * rng.uniform01(), c)));
+    refs.push_back(c);
+  }
+  const Vec2 floor[2] = {{-5, -w / 2}, {20, -w / 2}};
+  const auto lattice = convex_hull_exact(instance(sq, 1.0, 0.7853981633974483, {0, 0}));
+  const auto other = convex_hull_exact(instance(make_regular(6), 0.6, 0.3, {0, 0}));
+  auto element = [&](int k) {
+    return k < 0 ? Element::segment(floor) : Element::polygon(pv(polys[k]), refs[k]);
+  };
+  for (int t = 0; t < 600; ++t) {
+    // Consecutive pairs share an element most of the time, as on a front.
+    const int a = static_cast<int>(rng.below(13)) - 1, b = static_cast<int>(rng.below(13)) - 1;
+    if (a == b) continue;
+    const auto& shape = t % 3 == 0 ? other : lattice;
+    Placement_scratch<K> fresh;
+    for (int rep = 0; rep < 2; ++rep) {
+      const auto x = place_rounded<K>(element(a), element(b), pv(shape), kept);
+      const auto y = place_rounded<K>(element(a), element(b), pv(shape), fresh);
+      ASSERT_EQ(x.has_value(), y.has_value());
+      if (x) {
+        EXPECT_EQ(x->x, y->x);
+        EXPECT_EQ(x->y, y->y);
+      }
+    }
+  }
+  reused += kept.loci_reused;
+}
+
+TEST(Placement, ReusedLociPlaceAsFreshOnes) {
+  long reused = 0;
+  reuse_matches_fresh<Fast_kernel>(reused);
+  reuse_matches_fresh<Filtered_kernel>(reused);
+  reuse_matches_fresh<EK>(reused);
+  EXPECT_GT(reused, 1000);
+}

@@ -23,6 +23,16 @@ struct Element {
 template <class K>
 struct Placement_scratch {
   std::vector<typename K::Point_2> locus_d, locus_e, candidates;
+  /// The last two loci place() built, with the element and particle offsets they came
+  /// from (compared by value: an element's storage may be reused for another): a front
+  /// update or the next front segment shares one element with the attempt before
+  /// (Issue 12: each locus once per front update).
+  struct Cached_locus {
+    std::vector<Vec2> element, shape;
+    std::vector<typename K::Point_2> locus;
+  };
+  Cached_locus cache[2];
+  long loci_built = 0, loci_reused = 0;
   // Exact kernel only: place_rounded() tries interval arithmetic first (same result, bit for bit);
   // tries and fallbacks to Epeck are counted. Off: Epeck throughout (the test oracle).
   bool interval_first = true;

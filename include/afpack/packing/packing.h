@@ -100,6 +100,7 @@ struct Pack_stats {
   long exact_handoffs = 0;      ///< decisions handed to an exact predicate
   long interval_placements = 0; ///< exact kernel: placements tried in interval arithmetic first
   long interval_fallbacks = 0;  ///< ... of which undecided on intervals and repeated with Epeck
+  long loci_built = 0, loci_reused = 0;  ///< front forms, fast and filtered: loci merged, and taken from the last attempt's
   long resampled = 0;           ///< candidates dropped after failing on 8 segments in a row
   bool iteration_cap = false;   ///< safety cap hit (should never happen)
   long reseeds = 0;             ///< completeness pass: new fronts started where room was left

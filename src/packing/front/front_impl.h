@@ -463,6 +463,8 @@ Packing Front_packer<K>::run() {
     Room_search_control control;
     end_behind(unused, valid, control, true);
   }
+  m_out.stats.loci_built = m_scratch.loci_built;
+  m_out.stats.loci_reused = m_scratch.loci_reused;
   m_out.stats.interval_placements = m_scratch.interval_tries;
   m_out.stats.interval_fallbacks = m_scratch.interval_fallbacks;
   m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
