@@ -64,6 +64,14 @@ Vec2 child_centre(Vec2 c, double half, int k) {
   const double h = 0.5 * half;
   return {c.x + (k & 1 ? h : -h), c.y + (k & 2 ? h : -h)};
 }
+// A square's column and row among the 2^level x 2^level of its level: child k of (ix, iy)
+// is (2 ix + k & 1, 2 iy + k >> 1 & 1), and a block's id is row * 2^level + column. The one
+// numbering room_blocks and the search at the end share.
+struct Square_index {
+  int ix = 0, iy = 0;
+  Square_index child(int k) const { return {2 * ix + (k & 1), 2 * iy + (k >> 1 & 1)}; }
+  int block(int level) const { return (iy << level) + ix; }
+};
 Cell root(const Clearance_field& f) {
   Vec2 c;
   double half;
@@ -401,20 +409,18 @@ std::vector<Room> room_blocks(const Clearance_field& f, int level) {
   struct Square {
     Vec2 c;
     double half;
-    int ix, iy;
+    Square_index at;
   };
   std::vector<Square> sq(1);
   root_square(f, sq[0].c, sq[0].half);
-  sq[0].ix = sq[0].iy = 0;
   for (int l = 0; l < level; ++l) {
     std::vector<Square> next;
     for (const Square& s : sq)
-      for (int k = 0; k < 4; ++k)
-        next.push_back({child_centre(s.c, s.half, k), 0.5 * s.half, 2 * s.ix + (k & 1), 2 * s.iy + (k >> 1 & 1)});
+      for (int k = 0; k < 4; ++k) next.push_back({child_centre(s.c, s.half, k), 0.5 * s.half, s.at.child(k)});
     sq.swap(next);
   }
   std::vector<Room> out;
-  for (const Square& s : sq) out.push_back({s.c, 0, s.half, (s.iy << level) + s.ix});
+  for (const Square& s : sq) out.push_back({s.c, 0, s.half, s.at.block(level)});
   return out;
 }
 
@@ -475,18 +481,18 @@ std::vector<Room> find_room(const Clearance_field& f, double threshold, long* ev
     for (const Room& r : *restart) in_block[static_cast<std::size_t>(r.block)].push_back(&r);
     struct Top {
       Cell c;
-      int ix, iy;
+      Square_index at;
     };
-    std::vector<Top> level{{root(f), 0, 0}};
+    std::vector<Top> level{{root(f), {}}};
     ++evals;
     for (int l = 0; l < blocks; ++l) {
       std::vector<Top> next;
       for (const Top& t : level)
         split(t.c, out, [&](Vec2 p, double h, int k) {
-          const int ix = 2 * t.ix + (k & 1), iy = 2 * t.iy + (k >> 1 & 1);
-          if (l + 1 < blocks) next.push_back({evaluate(t.c, p, h, evals), ix, iy});
+          const Square_index at = t.at.child(k);
+          if (l + 1 < blocks) next.push_back({evaluate(t.c, p, h, evals), at});
           else
-            for (const Room* r : in_block[static_cast<std::size_t>((iy << blocks) + ix)]) restart_cell(*r);
+            for (const Room* r : in_block[static_cast<std::size_t>(at.block(blocks))]) restart_cell(*r);
         });
       level.swap(next);
     }
