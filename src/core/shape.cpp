@@ -178,6 +178,10 @@ Shape make_superellipse(double a, double b, double m, double tol, int vertices) 
 void transform_shape(const Shape& ref, double alpha, double l1, double l2, std::vector<Vec2>& out) {
   double s, c;
   detmath::sincos(alpha, s, c);
+  scale_rotate(ref, s, c, l1, l2, out);
+}
+
+void scale_rotate(const Shape& ref, double s, double c, double l1, double l2, std::vector<Vec2>& out) {
   out.resize(ref.v.size());
   for (std::size_t i = 0; i < ref.v.size(); ++i) {
     const double x = l1 * ref.v[i].x, y = l2 * ref.v[i].y;  // U_n (Eq. 12)

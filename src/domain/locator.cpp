@@ -11,13 +11,6 @@ namespace {
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using P = K::Point_2;
 P pt(Vec2 v) { return P(v.x, v.y); }
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 t = b - a;
-  const double l2 = norm2(t);
-  const double u = l2 > 0 ? std::clamp(dot(p - a, t) / l2, 0.0, 1.0) : 0.0;
-  return norm(p - (a + u * t));
-}
 }  // namespace
 
 Domain_locator::Domain_locator(const Domain& d, double h) : m_dom(d), m_segs(d.segments()) {

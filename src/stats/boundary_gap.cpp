@@ -13,11 +13,9 @@ double point_polygon_distance(Vec2 p, Poly_view v) {
   bool inside = true;
   double best = HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
-    const Vec2 a = v[i], b = v[(i + 1) % v.n], t = b - a;
-    if (cross(t, p - a) < 0) inside = false;
-    const double l2 = norm2(t);
-    const double u = l2 > 0 ? std::clamp(dot(p - a, t) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, norm(p - (a + u * t)));
+    const Vec2 a = v[i], b = v[(i + 1) % v.n];
+    if (cross(b - a, p - a) < 0) inside = false;
+    best = std::min(best, segment_distance(p, a, b));
   }
   return inside ? 0.0 : best;
 }

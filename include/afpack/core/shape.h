@@ -39,6 +39,8 @@ Shape make_superellipse(double a, double b, double m, double tol, int vertices);
 /// v' = R(alpha) U(l1, l2) v. The result is stored in `out` (reused, no reallocation
 /// when capacity suffices).
 void transform_shape(const Shape& ref, double alpha, double l1, double l2, std::vector<Vec2>& out);
+/// The same with the rotation given by its sine and cosine (callers that keep them).
+void scale_rotate(const Shape& ref, double sin_alpha, double cos_alpha, double l1, double l2, std::vector<Vec2>& out);
 /// Circumscribed radius about the origin (Fig. 5, Fig. 13).
 double circumradius(Poly_view offsets);
 /// Signed area (positive for CCW).

@@ -2,6 +2,7 @@
 // fraction, size (circumscribed radius) and rotation from their distributions, all
 // from one seeded Rng so a scene and seed fix the stream.
 #pragma once
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct Candidate {
   Shape ref;                 ///< the reference (copied only for random shapes)
   std::vector<Vec2> offsets; ///< R U (v_ref) for the current size (Eq. 11)
   double radius = 0;         ///< circumscribed radius of offsets
+  double trig_angle = NAN, sin_a = 0, cos_a = 1;  ///< sincos of angle_deg, kept by resize
   /// Recomputes offsets for size `s` (same rotation): used by the bisection of Alg. 4.
   void resize(double s);
   Poly_view view() const { return {offsets.data(), static_cast<int>(offsets.size())}; }

@@ -145,23 +145,33 @@ bool Placement_engine<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wa
   for (int pass = 0;; ++pass) {
     instance(cand, c, m_tmp);
     const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
-    bool outside = false, rounding = false;
+    enum { clear, rounded, tiny_wall, outside };
+    auto crossing = [&](int s) {
+      if (!crosses(v, s)) return clear;
+      if (touches_by_construction(s, d, e) || s == wall) return rounded;
+      // Crossed by a rounding of the touching position only (the particle touches the
+      // common vertex of two walls, one of them d or e): repaired like a particle's.
+      if (!fast && m_repair_wall_rounding &&
+          !penetrates_at_least(v, Poly_view{m_seg_pts[s].data(), 2}, tol::rounding_depth * cand.radius))
+        return tiny_wall;
+      return outside;
+    };
+    // The segment that last put a candidate outside first: the fall-back placements
+    // against a fine curved ring mostly cross the same one (any crossing decides).
+    if (m_last_outside >= 0 && crossing(m_last_outside) == outside) return false;
+    bool rounding = false;
     near_segments(c, cand.radius, m_segs_near);
     m_tiny_walls.clear();
-    for (int s : m_segs_near)
-      if (crosses(v, s)) {
-        if (touches_by_construction(s, d, e) || s == wall) rounding = true;
-        else if (!fast && m_repair_wall_rounding &&
-                 !penetrates_at_least(v, Poly_view{m_seg_pts[s].data(), 2}, tol::rounding_depth * cand.radius)) {
-          // Crossed by a rounding of the touching position only (the particle touches the
-          // common vertex of two walls, one of them d or e): repaired like a particle's.
-          m_tiny_walls.push_back(s);
-          rounding = true;
-        } else
-          outside = true;
+    for (int s : m_segs_near) {
+      const auto k = crossing(s);
+      if (k == outside) {
+        m_last_outside = s;
+        return false;  // nothing else can change that
       }
-    if (!m_segs_near.empty() && m_loc->side(c) <= 0) outside = true;
-    if (outside) return false;
+      if (k == tiny_wall) m_tiny_walls.push_back(s);
+      rounding = rounding || k != clear;
+    }
+    if (!m_segs_near.empty() && m_loc->side(c) <= 0) return false;
     overlapped(v, c, cand.radius, d, e, m_over);
     // Overlaps of rounding size with particles other than d and e (a lattice neighbour
     // touching at a corner) are repaired too: nudged away from as well.

@@ -126,6 +126,7 @@ class Placement_engine {
   std::vector<Vec2> m_tmp;
   std::vector<int> m_segs_near, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
   std::vector<int> m_tiny_walls;  // walls crossed by rounding only, to repair
+  int m_last_outside = -1;        // the segment certify() last found crossed
   // Repair rounding crossings of walls other than d and e (a touch at two walls' common
   // vertex). The heuristics need it: their exact oracle finds such positions valid. The
   // fronts keep their outputs: on the 10 paper and hard scenes it changes, it is

@@ -30,6 +30,18 @@ inline bool separated_along(Poly_view a, Poly_view b, Vec2 u) {
   return bmin - amax > 2.0 * gamma2 * m * (1 + 2 * DBL_EPSILON) + DBL_MIN;
 }
 
+/// The bounding boxes of polygon a and segment pq meet at most on their boundaries, so
+/// the interiors cannot meet. Comparisons of the input doubles only: exact.
+inline bool boxes_apart(Poly_view a, Vec2 p, Vec2 q) {
+  double x0 = a[0].x, x1 = x0, y0 = a[0].y, y1 = y0;
+  for (int i = 1; i < a.n; ++i) {
+    x0 = std::fmin(x0, a[i].x), x1 = std::fmax(x1, a[i].x);
+    y0 = std::fmin(y0, a[i].y), y1 = std::fmax(y1, a[i].y);
+  }
+  return std::fmax(p.x, q.x) <= x0 || std::fmin(p.x, q.x) >= x1 || std::fmax(p.y, q.y) <= y0 ||
+         std::fmin(p.y, q.y) >= y1;
+}
+
 /// The orientation of p relative to the line s -> s + d, proven in double with the
 /// static error bound of Shewchuk's orient2d (3 eps + 16 eps^2; DBL_MIN for underflow):
 /// +1 strictly left, -1 strictly right, 0 not proven either way.
