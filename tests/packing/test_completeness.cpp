@@ -12,6 +12,7 @@
 #include "afpack/core/rng.h"
 #include "afpack/domain/locator.h"
 #include "afpack/io/outputs.h"
+#include "scene_files.h"
 #include "afpack/io/wkt.h"
 #include "afpack/packing/grid.h"
 #include "afpack/scene/scene.h"
@@ -175,16 +176,8 @@ TEST(ParticleGrid, HashedAndDenseReportTheSameNeighbours) {
 // (largest empty disc below the smallest circumradius, to find_room's resolution).
 TEST(SeedSweep, PaperAndHardScenesLeaveNoRoom) {
   std::vector<std::string> scenes;
-  for (const char* f : {"eb_circle", "eb_rectangle", "eb_superellipse", "fig15_lifting_off", "fig15_lifting_on",
-                        "fig16_heptagon", "fig16_hexagon", "fig16_mixed", "fig16_pentagon", "fig16_rectangle",
-                        "fig16_triangle", "ib_circle", "ib_horseshoe", "ib_rectangle", "ib_triangle"})
-    scenes.push_back("paper/" + std::string(f));
-  for (const char* f : {"lattice_squares", "lattice_squares_sizes", "honeycomb_box", "honeycomb_hexagon", "squares45",
-                        "triangles", "far_offset", "micro_scale", "macro_scale", "size_ratio5", "bimodal", "slivers",
-                        "circles64", "grazing_loci", "collinear_vertices", "tiny_edge", "slit", "hole_touching_outer",
-                        "holes_touching", "l_shape", "horseshoe_domain", "float_radius_regression", "c_hole",
-                        "elongated_wide_sizes"})
-    scenes.push_back("hard/" + std::string(f));
+  for (const char* folder : {"paper", "hard"})
+    for (const auto& f : scene_names(src + "/data/" + folder)) scenes.push_back(folder + ("/" + f));
   double worst = 0;
   std::string worst_at;
   for (const auto& f : scenes)

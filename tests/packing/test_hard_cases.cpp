@@ -11,6 +11,7 @@
 #include <filesystem>
 
 #include "afpack/io/outputs.h"
+#include "scene_files.h"
 #include "afpack/io/wkt.h"
 #include "afpack/scene/scene.h"
 #include "afpack/verify/verify.h"
@@ -21,11 +22,7 @@ namespace {
 
 const std::string hard = std::string(AFPACK_SOURCE_DIR) + "/data/hard/";
 
-const std::vector<std::string> cases = {
-    "lattice_squares", "lattice_squares_sizes", "honeycomb_box", "honeycomb_hexagon", "squares45", "triangles",
-    "far_offset", "micro_scale", "macro_scale", "size_ratio5", "bimodal", "slivers", "circles64", "grazing_loci",
-    "collinear_vertices", "tiny_edge", "slit", "hole_touching_outer", "holes_touching", "l_shape",
-    "horseshoe_domain", "float_radius_regression", "c_hole", "elongated_wide_sizes", "jitter_regular"};
+const std::vector<std::string> cases = scene_names(hard);
 
 struct Param {
   std::string scene, method;

@@ -92,6 +92,7 @@ struct Pack_stats {
   long attempts = 0;            ///< placements tried (front: Alg. 3 calls; heuristics: candidates validated)
   long no_placement = 0;        ///< loci did not meet on the admissible side
   long boundary_fits = 0;       ///< Alg. 4 runs
+  long fit_placements = 0;      ///< placements Alg. 4 made (its steps), part of attempts
   long boundary_rejects = 0;    ///< rejected near the boundary (even lambda_l overlaps)
   long wall_placements = 0;     ///< placed against a front particle and a boundary line instead
   long front_updates = 0;       ///< Fig. 9 cases B-D

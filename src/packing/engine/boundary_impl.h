@@ -62,6 +62,20 @@ double Placement_engine<K>::line_distance(Poly_view v, int s) const {
   return dmin;
 }
 
+// Outside the active area of segment s: the Euclidean gap between the particle and the
+// segment (they are apart along the segment, so the nearest points pair a vertex of one
+// with the other).
+template <class K>
+double Placement_engine<K>::segment_gap(Poly_view v, int s) const {
+  const Boundary_segment& b = m_segs[s];
+  double g = HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) {
+    const Vec2 p = v[i], q = v[(i + 1) % v.n];
+    g = std::min({g, segment_distance(p, b.a, b.b), segment_distance(b.a, p, q), segment_distance(b.b, p, q)});
+  }
+  return g;
+}
+
 // Walls that are d or e, and P0's ring when P0 is d or e: the particle touches them by
 // construction, so they are neither fitted against nor, up to rounding, a containment
 // failure.

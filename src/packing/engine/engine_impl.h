@@ -86,6 +86,7 @@ class Placement_engine {
   bool crosses(Poly_view v, int s);
   bool contained(Poly_view v, Vec2 c, double r);
   double line_distance(Poly_view v, int s) const;  // Eq. 6-10
+  double segment_gap(Poly_view v, int s) const;
   bool touches_by_construction(int s, int d, int e) const;
   Vec2 inner_normal(int s) const;
 

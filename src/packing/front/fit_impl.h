@@ -12,43 +12,80 @@ template <class K>
 typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound) {
   ++m_out.stats.boundary_fits;
   auto eval = [&](double lam, Vec2& at, double& dist) {
+    ++m_out.stats.fit_placements;
     cand.resize(lam);
     if (!place_on(d, e, cand, at)) return false;
     instance(cand, at, m_tmp);
-    dist = line_distance({m_tmp.data(), (int)m_tmp.size()}, s);
+    dist = fit_gap_to({m_tmp.data(), (int)m_tmp.size()}, s);
     return true;
   };
   const double lam_n = cand.size;
-  double d1;
   Vec2 at = c;
   instance(cand, c, m_tmp);
-  d1 = line_distance({m_tmp.data(), (int)m_tmp.size()}, s);
+  const double d1 = fit_gap_to({m_tmp.data(), (int)m_tmp.size()}, s);
   const double tau1 = tol::fit_gap * cand.size;
-  double a, b;
+  // The bracket [a, b]: d(a) >= 0, and at b the particle crosses the line (d < 0) or
+  // cannot be placed. fa, fb: d - the middle of the band [0, fit_gap * lambda] at a and
+  // b (fb NaN when b could not be placed).
+  double a, b, fa, fb, da;
   Vec2 ca = c;
   if (d1 >= 0 && d1 <= tau1) return Fit::ok;
+  auto band_mid = [](double lam) { return 0.5 * tol::fit_gap * lam; };
   if (d1 < 0) {
     b = lam_n;
+    fb = d1 - band_mid(lam_n);
     double d2;
     if (!eval(lo_bound, at, d2) || d2 < 0) return Fit::reject;  // even lambda_l overlaps
     a = lo_bound;
     ca = at;
     if (d2 <= tol::fit_gap * lo_bound) { c = at; return Fit::ok; }
+    fa = d2 - band_mid(a);
+    da = d2;
   } else {
     if (!m_p.grow_to_boundary) return Fit::ok;
     a = lam_n;
+    fa = d1 - band_mid(a);
+    da = d1;
     double d2;
     if (!eval(hi_bound, at, d2)) { cand.resize(lam_n); return Fit::ok; }
     if (d2 >= 0) { cand.resize(lam_n); return Fit::ok; }  // lambda_u does not reach: keep lambda_n
     b = hi_bound;
+    fb = d2 - band_mid(b);
   }
+  // Secant steps instead of halving: the gap shrinks smoothly as the particle grows
+  // towards the segment, so the line through the last two clear sizes, aimed at the
+  // band's middle, lands in the band in a step or two where halving the bracket took
+  // 30-45. The first step (one clear size) uses the bracket's ends; the crossing end is
+  // no good for more, as the Eq. 6 distance jumps once the particle crosses (a vertex
+  // beside a short segment). A step that neither halved the bracket nor the gap is
+  // followed by a halving; so are steps whose point falls outside the bracket, or
+  // when b could not be placed. Where the gap itself jumps (the placement moves to
+  // other contacts) no size in the bracket touches: the fit stops once the bracket is
+  // narrower than fit_jump_slope allows for the gap left at a.
+  double ap = NAN, fap = NAN;  // the clear size before a
+  double width = b - a;
+  bool halve = false;
   for (int k = 0; k < tol::fit_max_steps && b - a > tol::fit_lambda * b; ++k) {
-    const double lam = 0.5 * (a + b);
-    double d3;
-    if (!eval(lam, at, d3) || d3 < 0) { b = lam; continue; }
-    a = lam;
-    ca = at;
-    if (d3 <= tol::fit_gap * lam) break;
+    double lam = 0.5 * (a + b), sec = NAN;
+    if (!halve && fap > fa) sec = a + (a - ap) * (fa / (fap - fa));
+    else if (!halve && fa > fb) sec = a + (b - a) * (fa / (fa - fb));
+    if (sec > a && sec < b) lam = sec;
+    double d3 = NAN;
+    const double fa0 = fa;
+    if (!eval(lam, at, d3) || d3 < 0) {
+      b = lam;
+      fb = d3 < 0 ? d3 - band_mid(lam) : NAN;
+    } else {
+      ap = a, fap = fa;
+      a = lam;
+      ca = at;
+      if (d3 <= tol::fit_gap * lam) break;
+      fa = d3 - band_mid(lam);
+      da = d3;
+    }
+    halve = b - a > 0.5 * width && !(fa < 0.5 * fa0);
+    width = b - a;
+    if (da > tol::fit_jump_slope * width) break;
   }
   cand.resize(a);
   c = ca;
@@ -96,8 +133,11 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
     if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper) == Fit::reject)
       return Fit::reject;
     instance(cand, c, m_tmp);
-    const double gap = line_distance({m_tmp.data(), (int)m_tmp.size()}, target);
-    fitted = fitted || (gap >= 0 && gap <= tol::touch_report * cand.size);
+    const double gap = fit_gap_to({m_tmp.data(), (int)m_tmp.size()}, target);
+    // The last fit decides: a re-fit against another line (a corner) re-places the
+    // particle, which then no longer touches the line fitted before.
+    fitted = gap >= 0 && gap <= tol::touch_report * cand.size;
+    if (m_trace) std::fprintf(stderr, "fit round %d target %d gap %g size %g at (%g, %g) line %g\n", round, target, gap, cand.size, c.x, c.y, line_distance({m_tmp.data(), (int)m_tmp.size()}, target));
     upper = cand.size;
   }
   return Fit::reject;  // still crossing after fit_max_lines re-fits

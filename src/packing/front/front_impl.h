@@ -51,6 +51,14 @@ class Front_packer : Placement_engine<K> {
     unsigned version = 0;    // bumped when the segment (this, next) changes (open form heap)
   };
   enum class Fit { ok, reject };
+  // What Alg. 4 drives into [0, fit_gap * size]: the gap between the particle and
+  // segment s, or, when it crosses s, the Eq. 6 distance to the line (negative). Not
+  // Eq. 6 alone: beside a short segment of a fine curved ring the particle can touch
+  // its line's extension, off the ring, and the distance jumps to +inf past its end.
+  double fit_gap_to(Poly_view v, int s) {
+    if (this->crosses(v, s)) return std::min(line_distance(v, s), -DBL_MIN);
+    return this->segment_gap(v, s);
+  }
 
   // ---- Alg. 3 over compound elements: best admissible point over piece pairs --------
   bool place_on(int d, int e, const Candidate& cand, Vec2& c) {
