@@ -2,6 +2,12 @@
 //   build/tools/bench_pack [--repeat R] [N=1000000] [kernel=fast]   the shape table, both forms
 //   build/tools/bench_pack --scaling [kernel=fast] [N1,N2,..]  hexagons, open form, at
 //                                                        1e4,1e5,1e6 (or the given N)
+//   build/tools/bench_pack [--repeat R] --targets   issue 12's table: 1 M hexagons and
+//                                                        octagons (open, fast), and filtered
+//                                                        and exact against fast at 1e5
+//                                                        hexagons, beside the figures when
+//                                                        the issue was filed (the CLI's wall
+//                                                        time and RSS: tools/bench_cli)
 //   --form closed: the scaling run in the closed form; --room-at-end: the completeness
 //   pass's first room search all at the end instead of behind the front (the A/B of
 //   Pack_params::room_behind; the packings are the same). "room (s)": that search's time
@@ -143,10 +149,43 @@ void row(const std::string& name, const std::string& form, const Result& r) {
   std::fflush(stdout);
 }
 
+// Issue 12's targets, measured in one run beside the figures it was filed with.
+int targets(const std::string& form) {
+  const Case hex{"hexagon", {spec("hexagon", make_regular(6))}};
+  const Case oct{"octagon", {spec("octagon", make_regular(8))}};
+  header();
+  const Result h = isolated(hex, form, 1000000, Kernel_mode::fast);
+  row("hexagon", form, h);
+  const Result o = isolated(oct, form, 1000000, Kernel_mode::fast);
+  row("octagon", form, o);
+  Result k[3];
+  const Kernel_mode modes[3] = {Kernel_mode::fast, Kernel_mode::filtered, Kernel_mode::exact};
+  for (int i = 0; i < 3; ++i) {
+    k[i] = isolated(hex, form, 100000, modes[i]);
+    row(std::string("hexagon, ") + to_string(modes[i]), form, k[i]);
+  }
+  auto verdict = [](double v, double target) {
+    static char buf[64];
+    if (v <= target) return "met";
+    std::snprintf(buf, sizeof buf, "short: %.2fx the target", v / target);
+    return static_cast<const char*>(buf);
+  };
+  std::printf("\n| measure (%s form) | target | when filed | now | |\n|---|---|---|---|---|\n", form.c_str());
+  std::printf("| 1 M hexagons, packing only, fast | <= 1.5 s | 2.2-2.5 s | %.2f s | %s |\n", h.time, verdict(h.time, 1.5));
+  std::printf("| 1 M octagons, packing only, fast | <= 2 s | 2.7 s | %.2f s | %s |\n", o.time, verdict(o.time, 2.0));
+  const double rf = k[1].time / k[0].time, rx = k[2].time / k[0].time;
+  std::printf("| filtered / fast, 1e5 hexagons | <= 1.6x | 2.4-3.1x | %.2fx | %s |\n", rf, verdict(rf, 1.6));
+  std::printf("| exact / fast, 1e5 hexagons | <= 5x | 11-15x | %.2fx | %s |\n", rx, verdict(rx, 5.0));
+  std::printf("| peak RSS, 1 M hexagons (packing, this process) | <= 400 B/particle | 790 (afpack pack) | %.0f | %s |\n",
+              h.rss / std::max(1L, h.n), verdict(h.rss / std::max(1L, h.n), 400));
+  std::printf("\n`afpack pack` on 1 M hexagons, wall time and peak RSS: build/tools/bench_cli\n");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool scaling = false;
+  bool scaling = false, want_targets = false;
   std::string form = "open";
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
@@ -154,8 +193,16 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--repeat") && i + 1 < argc) g_repeat = std::max(1, std::atoi(argv[++i]));
     else if (!std::strcmp(argv[i], "--form") && i + 1 < argc) form = argv[++i];
     else if (!std::strcmp(argv[i], "--room-at-end")) g_room_behind = false;
-    else args.push_back(argv[i]);
+    else if (!std::strcmp(argv[i], "--targets")) want_targets = true;
+    else if (argv[i][0] == '-' || (!scaling && args.empty() && std::atol(argv[i]) <= 0)) {
+      std::fprintf(stderr, "usage: bench_pack [--repeat R] [--form open|closed] [--room-at-end] [N [kernel]]\n"
+                           "       bench_pack [--repeat R] [--form ...] --scaling [kernel [N1,N2,...]]\n"
+                           "       bench_pack [--repeat R] [--form ...] --targets\n");
+      return 2;
+    } else
+      args.push_back(argv[i]);
   }
+  if (want_targets) return targets(form);
   const long n = !scaling && !args.empty() ? std::atol(args[0].c_str()) : 1000000;
   const std::string km = args.size() > (scaling ? 0u : 1u) ? args[scaling ? 0 : 1] : "fast";
   const Kernel_mode k = parse_kernel_mode(km, "kernel");

@@ -1,5 +1,6 @@
 #include "afpack/geometry/gjk.h"
 
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -82,8 +83,8 @@ Gjk_result gjk_distance(Poly_view a, Poly_view b) {
   s[0] = {a[0] - b[0], 0, 0, 1};
   // Scale for the "origin on the simplex" test: a few ulps of the support values.
   double scale = 0;
-  for (int i = 0; i < a.n; ++i) scale = std::fmax(scale, std::fmax(std::fabs(a[i].x), std::fabs(a[i].y)));
-  for (int i = 0; i < b.n; ++i) scale = std::fmax(scale, std::fmax(std::fabs(b[i].x), std::fabs(b[i].y)));
+  for (int i = 0; i < a.n; ++i) scale = std::max(scale, std::max(std::fabs(a[i].x), std::fabs(a[i].y)));
+  for (int i = 0; i < b.n; ++i) scale = std::max(scale, std::max(std::fabs(b[i].x), std::fabs(b[i].y)));
   const double eps2 = (16 * DBL_EPSILON * scale) * (16 * DBL_EPSILON * scale);
   Gjk_result r;
   const int max_iter = 4 * (a.n + b.n) + 8;  // each step adds a new support pair

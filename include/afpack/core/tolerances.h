@@ -7,14 +7,14 @@ namespace afpack::tol {
 /// the boundary line is in [0, fit_gap * size]. Never negative: the fitted particle is
 /// on the non-overlapping side, so exact certification does not undo the fit.
 constexpr double fit_gap = 1e-11;
-/// Alg. 4 tau_2, relative to lambda: bisection stops when b - a < fit_lambda * lambda.
+/// Alg. 4 tau_2, relative to lambda: the fit stops when b - a < fit_lambda * lambda.
 constexpr double fit_lambda = 1e-14;
 /// Alg. 4: the gap d(a) at the bracket's clear end against the bracket's width: a
 /// smooth fit changes the gap by about the change of size (slope ~1), so a gap over
 /// this many bracket widths is a jump of the placement, which no size in the bracket
 /// closes; the fit keeps a (a non-touching size at the jump).
 constexpr double fit_jump_slope = 1e3;
-/// Alg. 4: bisection steps cap (log2(1/fit_lambda) ~ 47 suffice; this bounds the loop).
+/// Alg. 4: steps cap (halving alone needs log2(1/fit_lambda) ~ 47; this bounds the loop).
 constexpr int fit_max_steps = 80;
 /// Fig. 10B: re-fits against further boundary lines after the first (corners).
 constexpr int fit_max_lines = 4;

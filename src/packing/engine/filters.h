@@ -4,6 +4,7 @@
 // filtered and exact modes the latter is exact. Hand-offs to the exact predicate are
 // counted.
 #pragma once
+#include <algorithm>
 #include <cfloat>
 #include <cmath>
 
@@ -19,12 +20,12 @@ constexpr double gamma2 = 2 * DBL_EPSILON / (1 - 2 * DBL_EPSILON);
 inline bool separated_along(Poly_view a, Poly_view b, Vec2 u) {
   double amax = -HUGE_VAL, bmin = HUGE_VAL, m = 0;
   for (int i = 0; i < a.n; ++i) {
-    amax = std::fmax(amax, dot(a[i], u));
-    m = std::fmax(m, std::fabs(a[i].x * u.x) + std::fabs(a[i].y * u.y));
+    amax = std::max(amax, dot(a[i], u));
+    m = std::max(m, std::fabs(a[i].x * u.x) + std::fabs(a[i].y * u.y));
   }
   for (int i = 0; i < b.n; ++i) {
-    bmin = std::fmin(bmin, dot(b[i], u));
-    m = std::fmax(m, std::fabs(b[i].x * u.x) + std::fabs(b[i].y * u.y));
+    bmin = std::min(bmin, dot(b[i], u));
+    m = std::max(m, std::fabs(b[i].x * u.x) + std::fabs(b[i].y * u.y));
   }
   // Each side's extreme carries at most gamma2*m error, and the subtraction one ulp more.
   return bmin - amax > 2.0 * gamma2 * m * (1 + 2 * DBL_EPSILON) + DBL_MIN;
@@ -35,11 +36,11 @@ inline bool separated_along(Poly_view a, Poly_view b, Vec2 u) {
 inline bool boxes_apart(Poly_view a, Vec2 p, Vec2 q) {
   double x0 = a[0].x, x1 = x0, y0 = a[0].y, y1 = y0;
   for (int i = 1; i < a.n; ++i) {
-    x0 = std::fmin(x0, a[i].x), x1 = std::fmax(x1, a[i].x);
-    y0 = std::fmin(y0, a[i].y), y1 = std::fmax(y1, a[i].y);
+    x0 = std::min(x0, a[i].x), x1 = std::max(x1, a[i].x);
+    y0 = std::min(y0, a[i].y), y1 = std::max(y1, a[i].y);
   }
-  return std::fmax(p.x, q.x) <= x0 || std::fmin(p.x, q.x) >= x1 || std::fmax(p.y, q.y) <= y0 ||
-         std::fmin(p.y, q.y) >= y1;
+  return std::max(p.x, q.x) <= x0 || std::min(p.x, q.x) >= x1 || std::max(p.y, q.y) <= y0 ||
+         std::min(p.y, q.y) >= y1;
 }
 
 /// The orientation of p relative to the line s -> s + d, proven in double with the

@@ -6,8 +6,9 @@
 
 namespace afpack::detail {
 
-// Alg. 4: bisection on the size so that the particle touches d, e and segment s.
-// Returns ok with cand resized and c placed, gap to s in [0, fit_gap * size].
+// Alg. 4: the size at which the particle touches d, e and segment s, by secant steps on
+// the gap (fit_gap_to) where the paper halves the bracket. Returns ok with cand resized
+// and c placed, the gap to s in [0, fit_gap * size] (or at a jump of the gap, below).
 template <class K>
 typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound) {
   ++m_out.stats.boundary_fits;
@@ -24,8 +25,8 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
   instance(cand, c, m_tmp);
   const double d1 = fit_gap_to({m_tmp.data(), (int)m_tmp.size()}, s);
   const double tau1 = tol::fit_gap * cand.size;
-  // The bracket [a, b]: d(a) >= 0, and at b the particle crosses the line (d < 0) or
-  // cannot be placed. fa, fb: d - the middle of the band [0, fit_gap * lambda] at a and
+  // The bracket [a, b]: d(a) >= 0, and at b the particle crosses s (d < 0) or cannot be
+  // placed. fa, fb: d - the middle of the band [0, fit_gap * lambda] at a and
   // b (fb NaN when b could not be placed).
   double a, b, fa, fb, da;
   Vec2 ca = c;
