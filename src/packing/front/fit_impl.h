@@ -144,9 +144,53 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
   return Fit::reject;  // still crossing after fit_max_lines re-fits
 }
 
+template <class K>
+int Front_packer<K>::hole_piece(int s) {
+  if (m_seg_piece.empty()) {
+    m_seg_piece.assign(m_segs.size(), -1);
+    // Segments come ring by ring (Domain::segments): hole k of region g from its first.
+    for (std::size_t base = 0; base < m_segs.size();) {
+      const Boundary_segment& b0 = m_segs[base];
+      const Ring& h = b0.ring > 0 ? m_dom.regions[b0.region].holes[b0.ring - 1] : m_dom.regions[b0.region].outer;
+      if (b0.ring > 0) {
+        std::vector<Ring> parts = convex_partition(h);
+        // Piece edge p -> q (CCW) is the hole's segment q -> p (CW): by vertex index.
+        std::map<std::pair<double, double>, int> index;
+        if (parts.size() > 1)
+          for (std::size_t i = 0; i < h.size(); ++i) index[{h[i].x, h[i].y}] = static_cast<int>(i);
+        for (Ring& r : parts) {
+          Hole_piece hp{std::move(r), {}, {}};
+          hp.ref = polygon_centroid({hp.ring.data(), (int)hp.ring.size()});
+          const int n = static_cast<int>(h.size());
+          for (int i = 0; i < static_cast<int>(hp.ring.size()); ++i) {
+            int seg = i;  // one piece: the whole hole reversed, its edges are all the segments
+            if (parts.size() > 1) {
+              const int ip = index.at({hp.ring[i].x, hp.ring[i].y});
+              const Vec2 q = hp.ring[(i + 1) % hp.ring.size()];
+              const int iq = index.at({q.x, q.y});
+              if (ip != (iq + 1) % n) continue;  // a diagonal of the partition
+              seg = iq;
+            }
+            hp.segs.push_back(static_cast<int>(base) + seg);
+            m_seg_piece[base + seg] = static_cast<int>(m_hole_pieces.size());
+          }
+          m_hole_pieces.push_back(std::move(hp));
+        }
+      }
+      base += h.size();
+    }
+  }
+  return m_seg_piece[s];
+}
+
 // When the front segment's particle cannot be fitted near the boundary, place it
 // against one of the two front particles and the nearest boundary line instead
 // (Fig. 4B), on the front's empty side: this fills the gaps the bisection leaves.
+// Near a hole it is placed against the hole's convex piece (its locus, Alg. 1) rather
+// than one segment: beside a short segment of a fine curved ring a particle touching
+// only that segment mostly crosses the next one (300 holes of 64 vertices: 526 of
+// 20 000 such placements were valid). The wall it then touches is the piece's segment
+// nearest to it.
 template <class K>
 bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c) {
   near_segments(c0, 2 * cand.radius, m_walls);
@@ -156,23 +200,49 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
   for (int s : m_walls) order.push_back({line_distance({m_tmp.data(), (int)m_tmp.size()}, s), s});
   std::sort(order.begin(), order.end());
   const Vec2 rd = ref(d, e), re = ref(e, d);
+  int tried[3] = {-1, -1, -1};
   for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
-    const int w = order[k].second;
+    const int w = order[k].second, piece = hole_piece(w);
+    if (piece >= 0 && std::count(tried, tried + 3, piece)) continue;  // that piece again
+    tried[k] = piece;
     const Vec2 two[2] = {m_segs[w].a, m_segs[w].b};
+    const Element obstacle =
+        piece >= 0 ? Element::polygon({m_hole_pieces[piece].ring.data(), (int)m_hole_pieces[piece].ring.size()},
+                                      m_hole_pieces[piece].ref)
+                   : Element::segment(two);
     for (int el : {d, e}) {
       if (el <= -10 || wall_of(el) == w) continue;  // against particles (or P0) only
       pieces(el, m_pd);
       for (const Element& x : m_pd)
         for (int flip = 0; flip < 2; ++flip) {
-          const auto pc = flip ? place_rounded<K>(Element::segment(two), x, cand.view(), m_scratch)
-                               : place_rounded<K>(x, Element::segment(two), cand.view(), m_scratch);
+          const auto pc = flip ? place_rounded<K>(obstacle, x, cand.view(), m_scratch)
+                               : place_rounded<K>(x, obstacle, cand.view(), m_scratch);
           if (!pc) continue;
           Vec2 q = *pc;
           if (cross(re - rd, q - rd) >= 0) continue;  // not on the front's empty side
-          if (certify(cand, q, el, -2, w) && m_over.empty()) {
+          int wq = w;
+          if (piece >= 0) {  // the piece's segment it touches: the nearest of those near
+            instance(cand, q, m_tmp);
+            const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+            Vec2 lo = v[0], hi = v[0];
+            for (int i = 1; i < v.n; ++i)
+              lo = {std::min(lo.x, v[i].x), std::min(lo.y, v[i].y)}, hi = {std::max(hi.x, v[i].x), std::max(hi.y, v[i].y)};
+            const double m = 1e-9 * cand.radius;  // rounding keeps the touched one this close
+            near_segments(q, cand.radius, m_segs_near);
+            double best = HUGE_VAL;
+            for (int s : m_segs_near) {
+              const Boundary_segment& b = m_segs[s];
+              if (m_seg_piece[s] != piece || std::max(b.a.x, b.b.x) < lo.x - m || std::min(b.a.x, b.b.x) > hi.x + m ||
+                  std::max(b.a.y, b.b.y) < lo.y - m || std::min(b.a.y, b.b.y) > hi.y + m)
+                continue;
+              const double g = this->segment_gap(v, s);
+              if (g < best) best = g, wq = s;
+            }
+          }
+          if (certify(cand, q, el, -2, wq) && m_over.empty()) {
             c = q;
             m_fb_el = el;
-            m_fb_wall = w;
+            m_fb_wall = wq;
             return true;
           }
         }

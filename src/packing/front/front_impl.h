@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <functional>
+#include <map>
 #include <memory>
 #include <queue>
 #include <cstdio>
@@ -92,6 +93,9 @@ class Front_packer : Placement_engine<K> {
   Fit fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound);  // Alg. 4
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted);  // Fig. 10, Eq. 17-18
   bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c);        // Fig. 4B
+  // The convex piece of a hole (convex_partition) that has segment s as an edge, -1 for
+  // the outer ring's segments; built at the first call.
+  int hole_piece(int s);
 
   // ---- front --------------------------------------------------------------------------
   int new_node(int elem) {
@@ -225,6 +229,13 @@ class Front_packer : Placement_engine<K> {
   };
   std::priority_queue<Heap_entry> m_heap;
   int m_fb_el = -2, m_fb_wall = -1;  // what the last wall_fallback placed against
+  struct Hole_piece {
+    Ring ring;              // CCW
+    Vec2 ref;               // its centroid
+    std::vector<int> segs;  // the hole's segments among its edges
+  };
+  std::vector<Hole_piece> m_hole_pieces;
+  std::vector<int> m_seg_piece;  // per segment: index into m_hole_pieces or -1
   int m_layer_wall = -2;             // open form, layers: the first layer's wall element (-2: none)
   const bool m_trace = std::getenv("AFPACK_TRACE") != nullptr;  // front-update log on stderr
 };
