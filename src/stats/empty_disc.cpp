@@ -354,7 +354,7 @@ bool Room_witness::holds(const Clearance_field& f, double threshold) const {
 }
 
 double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
-                   long* evaluations, Room_witness* witness) {
+                   long* evaluations, Room_witness* witness, double known_floor) {
   const double spread = std::fabs(down.x) + std::fabs(down.y);
   auto low = [&](const Cell& c) { return -dot(c.c, down) - c.half * spread; };
   auto later = [&](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
@@ -383,6 +383,7 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
     const double h = 0.5 * cell.half;
     for (int k = 0; k < 4; ++k) {
       const Vec2 p = child_centre(cell.c, cell.half, k);
+      if (-dot(p, down) + h * spread < known_floor) continue;  // wholly below: pruned before
       int jj = cell.j;
       const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold);
       q.push({p, h, g, b, jj});

@@ -160,3 +160,48 @@ TEST(RoomSearch, BehindTheFrontFindsTheSameRoomsAndChangesNoPacking) {
   }
 }
 
+
+// The gravity heuristic's room floors (lowest_room) re-searched from the last floor
+// (known_floor): cells wholly below it are skipped, and the claim is that the search
+// returns exactly what it returns without the skip, the same floor and witness cell.
+// Oracle: the search without it. Boxes around every 7th particle of a gravity packing,
+// first searched over a prefix of the particles, then over longer ones.
+TEST(RoomSearch, LowestRoomFromTheLastFloorIsTheSameSearch) {
+  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
+  const Packing pk = pack(s.domain, s.params);
+  const Particle_set& ps = pk.particles;
+  const std::size_t n = ps.count();
+  ASSERT_GT(n, 60u);
+  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
+  const Domain_locator loc(s.domain, 2 * R);
+  long with = 0, without = 0, compared = 0;
+  for (std::size_t i = 0; i < n; i += 7) {
+    Vec2 lo = ps.poly(i)[0], hi = lo;
+    for (int k = 1; k < ps.poly(i).n; ++k) {
+      const Vec2 v = ps.poly(i)[k];
+      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)}, hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+    }
+    lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+    Clearance_field f(loc, 2 * R);
+    f.update(prefix(ps, i / 2));
+    double known = lowest_room(f, threshold, lo, hi, s.params.gravity, resolution);
+    for (std::size_t m : {i, (i + n) / 2, n}) {
+      f.update(prefix(ps, m));
+      Room_witness w0, w1;
+      long e0 = 0, e1 = 0;
+      const double plain = lowest_room(f, threshold, lo, hi, s.params.gravity, resolution, &e0, &w0);
+      const double skipped = lowest_room(f, threshold, lo, hi, s.params.gravity, resolution, &e1, &w1, known);
+      EXPECT_EQ(plain, skipped) << "particle " << i << ", " << m << " particles";
+      EXPECT_EQ(w0.centre.x, w1.centre.x);
+      EXPECT_EQ(w0.centre.y, w1.centre.y);
+      EXPECT_EQ(w0.half, w1.half);
+      EXPECT_LE(e1, e0);
+      with += e1, without += e0, ++compared;
+      known = plain;
+    }
+  }
+  EXPECT_GT(compared, 20);
+  EXPECT_LT(with, without);  // the skip did skip
+  std::printf("room floors: %ld evaluations from the last floor, %ld from none (%ld searches)\n", with, without,
+              compared);
+}

@@ -137,12 +137,17 @@ int room_block_level(const Clearance_field& g, double threshold);
 /// rises: a stale one stays a lower bound. `witness` (optional) receives that cell.
 /// While the witness cell still passes (Room_witness::holds), every cell the search
 /// pruned stays pruned and it would return the same bound again.
+/// `known_floor`: what an earlier search over the same box, threshold and resolution
+/// returned. Every cell below it was pruned then (the queue's cells all lay at or above
+/// it), so it still is: cells wholly below it are skipped unevaluated, with the same
+/// result.
 struct Room_witness {
   Vec2 centre;
   double half = -1;  ///< < 0: none (no room)
   bool holds(const Clearance_field& g, double threshold) const;
 };
 double lowest_room(const Clearance_field& g, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
-                   long* evaluations = nullptr, Room_witness* witness = nullptr);
+                   long* evaluations = nullptr, Room_witness* witness = nullptr,
+                   double known_floor = -HUGE_VAL);
 
 }  // namespace afpack

@@ -68,7 +68,7 @@ class Heuristic_packer : Placement_engine<K> {
   // and reach, a new test would return the same floor (lowest_room).
   struct Room_memo {
     Room_witness cell;
-    double threshold = -1, reach = -1, floor = 0;
+    double threshold = -1, reach = -1, floor = 0, found = -HUGE_VAL;  // found: lowest_room's result
   };
   // Source ids: a particle id (>= 0) or -1 - k for wall chunk k.
   struct Chunk {
@@ -303,15 +303,19 @@ double Heuristic_packer<K>::room_floor(int sid) {
   // never prunes a valid centroid; the floor a tie band lower for the same reason.
   const double threshold = m_inradius_min * (1 - 1e-9);
   Room_memo& memo = sid >= 0 ? m_pmemo[sid] : m_chunks[-1 - sid].memo;
-  if (memo.threshold == threshold && memo.reach == m_reach && memo.cell.holds(*m_field, threshold)) {
+  const bool same_search = memo.threshold == threshold && memo.reach == m_reach;
+  if (same_search && memo.cell.holds(*m_field, threshold)) {
     ++m_out.stats.room_reuses;
     ++m_out.stats.room_evaluations;
     return memo.floor;
   }
   ++m_out.stats.room_sweeps;
+  // The same box, threshold and resolution as last time: nothing below the last floor
+  // can hold room now, so the search skips it (lowest_room's known_floor).
   const double f = lowest_room(*m_field, threshold, lo - Vec2{r, r}, hi + Vec2{r, r}, m_p.gravity,
-                               tol::room_floor_resolution * m_inradius_min, &m_out.stats.room_evaluations, &memo.cell);
-  memo.threshold = threshold, memo.reach = m_reach, memo.floor = f - m_tie;
+                               tol::room_floor_resolution * m_inradius_min, &m_out.stats.room_evaluations, &memo.cell,
+                               same_search ? memo.found : -HUGE_VAL);
+  memo.threshold = threshold, memo.reach = m_reach, memo.floor = f - m_tie, memo.found = f;
   return f - m_tie;
 }
 
