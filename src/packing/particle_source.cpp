@@ -9,8 +9,8 @@ namespace afpack {
 
 void Candidate::resize(double s) {
   size = s;
-  // The rotation's sine and cosine once per angle: the bisection of Alg. 4 resizes a
-  // candidate ~10 times near a fine curved boundary, and detmath::sincos is not cheap.
+  // The rotation's sine and cosine once per angle: Alg. 4 resizes a candidate at each
+  // step, and detmath::sincos is not cheap.
   if (!(trig_angle == angle_deg)) {
     detmath::sincos(angle_deg * (detmath::pi / 180.0), sin_a, cos_a);
     trig_angle = angle_deg;

@@ -37,7 +37,7 @@ struct Candidate {
   std::vector<Vec2> offsets; ///< R U (v_ref) for the current size (Eq. 11)
   double radius = 0;         ///< circumscribed radius of offsets
   double trig_angle = NAN, sin_a = 0, cos_a = 1;  ///< sincos of angle_deg, kept by resize
-  /// Recomputes offsets for size `s` (same rotation): used by the bisection of Alg. 4.
+  /// Recomputes offsets for size `s` (same rotation): used by the fits of Alg. 4.
   void resize(double s);
   Poly_view view() const { return {offsets.data(), static_cast<int>(offsets.size())}; }
 };

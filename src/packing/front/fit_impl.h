@@ -1,4 +1,4 @@
-// The advancing front near the domain boundary: Alg. 4 bisection with the corner
+// The advancing front near the domain boundary: Alg. 4 (secant steps on the size) with the corner
 // re-check (Fig. 10), the inscribed-circle shortcut (Eq. 17-18), and the fall-back
 // placement against a wall (Fig. 4B). Member definitions of Front_packer; included by
 // front_impl.h.
@@ -185,7 +185,7 @@ int Front_packer<K>::hole_piece(int s) {
 
 // When the front segment's particle cannot be fitted near the boundary, place it
 // against one of the two front particles and the nearest boundary line instead
-// (Fig. 4B), on the front's empty side: this fills the gaps the bisection leaves.
+// (Fig. 4B), on the front's empty side: this fills the gaps the fits leave.
 // Near a hole it is placed against the hole's convex piece (its locus, Alg. 1) rather
 // than one segment: beside a short segment of a fine curved ring a particle touching
 // only that segment mostly crosses the next one (300 holes of 64 vertices: 526 of
