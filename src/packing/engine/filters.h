@@ -31,16 +31,28 @@ inline bool separated_along(Poly_view a, Poly_view b, Vec2 u) {
   return bmin - amax > 2.0 * gamma2 * m * (1 + 2 * DBL_EPSILON) + DBL_MIN;
 }
 
-/// The bounding boxes of polygon a and segment pq meet at most on their boundaries, so
-/// the interiors cannot meet. Comparisons of the input doubles only: exact.
-inline bool boxes_apart(Poly_view a, Vec2 p, Vec2 q) {
-  double x0 = a[0].x, x1 = x0, y0 = a[0].y, y1 = y0;
+/// The bounding box [lo, hi] of polygon a.
+inline void bounding_box(Poly_view a, Vec2& lo, Vec2& hi) {
+  lo = hi = a[0];
   for (int i = 1; i < a.n; ++i) {
-    x0 = std::min(x0, a[i].x), x1 = std::max(x1, a[i].x);
-    y0 = std::min(y0, a[i].y), y1 = std::max(y1, a[i].y);
+    lo = {std::min(lo.x, a[i].x), std::min(lo.y, a[i].y)};
+    hi = {std::max(hi.x, a[i].x), std::max(hi.y, a[i].y)};
   }
-  return std::max(p.x, q.x) <= x0 || std::min(p.x, q.x) >= x1 || std::max(p.y, q.y) <= y0 ||
-         std::min(p.y, q.y) >= y1;
+}
+
+/// The box [lo, hi] and segment pq's bounding box are more than `margin` apart (margin 0:
+/// they meet at most on their boundaries, so a polygon in the box and the segment cannot
+/// have interiors that meet). Comparisons of the input doubles only: exact for margin 0.
+inline bool box_apart(Vec2 lo, Vec2 hi, Vec2 p, Vec2 q, double margin = 0) {
+  return std::max(p.x, q.x) <= lo.x - margin || std::min(p.x, q.x) >= hi.x + margin ||
+         std::max(p.y, q.y) <= lo.y - margin || std::min(p.y, q.y) >= hi.y + margin;
+}
+
+/// Polygon a's and segment pq's bounding boxes meet at most on their boundaries.
+inline bool boxes_apart(Poly_view a, Vec2 p, Vec2 q) {
+  Vec2 lo, hi;
+  bounding_box(a, lo, hi);
+  return box_apart(lo, hi, p, q);
 }
 
 /// The orientation of p relative to the line s -> s + d, proven in double with the

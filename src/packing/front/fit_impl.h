@@ -224,17 +224,13 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
           if (piece >= 0) {  // the piece's segment it touches: the nearest of those near
             instance(cand, q, m_tmp);
             const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
-            Vec2 lo = v[0], hi = v[0];
-            for (int i = 1; i < v.n; ++i)
-              lo = {std::min(lo.x, v[i].x), std::min(lo.y, v[i].y)}, hi = {std::max(hi.x, v[i].x), std::max(hi.y, v[i].y)};
+            Vec2 lo, hi;
+            bounding_box(v, lo, hi);
             const double m = 1e-9 * cand.radius;  // rounding keeps the touched one this close
             near_segments(q, cand.radius, m_segs_near);
             double best = HUGE_VAL;
             for (int s : m_segs_near) {
-              const Boundary_segment& b = m_segs[s];
-              if (m_seg_piece[s] != piece || std::max(b.a.x, b.b.x) < lo.x - m || std::min(b.a.x, b.b.x) > hi.x + m ||
-                  std::max(b.a.y, b.b.y) < lo.y - m || std::min(b.a.y, b.b.y) > hi.y + m)
-                continue;
+              if (m_seg_piece[s] != piece || box_apart(lo, hi, m_segs[s].a, m_segs[s].b, m)) continue;
               const double g = this->segment_gap(v, s);
               if (g < best) best = g, wq = s;
             }

@@ -288,11 +288,7 @@ double Heuristic_packer<K>::room_floor(int sid) {
   Vec2 lo, hi;
   if (sid >= 0) {
     const Poly_view v = ps.poly(sid);
-    lo = hi = v[0];
-    for (int i = 1; i < v.n; ++i) {
-      lo = {std::min(lo.x, v[i].x), std::min(lo.y, v[i].y)};
-      hi = {std::max(hi.x, v[i].x), std::max(hi.y, v[i].y)};
-    }
+    bounding_box(v, lo, hi);
   } else {
     const Chunk& ch = m_chunks[-1 - sid];
     lo = {std::min(ch.a.x, ch.b.x), std::min(ch.a.y, ch.b.y)};
