@@ -16,5 +16,5 @@
   template std::optional<Vec2> place_rounded<K>(const Element&, const Element&, Poly_view, Placement_scratch<K>&, \
                                                const std::function<bool(Vec2)>&); \
   template void locus_intersections<K>(const std::vector<K::Point_2>&, const std::vector<K::Point_2>&,             \
-                                       std::vector<K::Point_2>&);                                           \
+                                       std::vector<K::Point_2>&, const Height_band*);                                         \
   template std::optional<K::Point_2> place_along_ray<K>(const Element&, Poly_view, Vec2, Vec2, Placement_scratch<K>&);

@@ -94,17 +94,19 @@ void near_collinear_overlap(const typename K::Point_2& a0, const typename K::Poi
 // collinear piece contributes its two endpoints. Bounding boxes prune edge pairs in
 // double; the intersection test itself is the kernel's (exact under Epick/Epeck).
 // With a side line (a -> b), only edges reaching its closed right side are tested:
-// candidates strictly left of it are discarded anyway (Alg. 3, step 3).
+// candidates strictly left of it are discarded anyway (Alg. 3, step 3). With a height
+// band, only edges reaching it (see locus_intersections).
 template <class K>
 void boundary_intersections(const std::vector<typename K::Point_2>& l1, const std::vector<typename K::Point_2>& l2,
                             std::vector<typename K::Point_2>& out, const typename K::Point_2* side_a = nullptr,
-                            const typename K::Point_2* side_b = nullptr) {
+                            const typename K::Point_2* side_b = nullptr, const Height_band* band = nullptr) {
   using P = typename K::Point_2;
   using S = typename K::Segment_2;
   out.clear();
   const int n = static_cast<int>(l1.size()), m = static_cast<int>(l2.size());
   auto orient = K().orientation_2_object();
-  // keep[i]: edge i (from vertex i to i+1) has an endpoint on the closed right side.
+  // Out-codes per vertex (bit 0: strictly left of the side line; 1: below the band;
+  // 2: above it): an edge whose two ends share a bit cannot reach what is kept.
   thread_local std::vector<char> left1, left2;
   auto mark = [&](const std::vector<P>& l, std::vector<char>& left) {
     left.assign(l.size(), 0);
@@ -112,6 +114,11 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
       for (std::size_t i = 0; i < l.size(); ++i) {
         const Rounding_for<K> rounding;
         left[i] = bool(orient(*side_a, *side_b, l[i]) == CGAL::LEFT_TURN);
+      }
+    if (band)
+      for (std::size_t i = 0; i < l.size(); ++i) {
+        const double h = dot(approx_vec(l[i]), band->up);
+        left[i] |= h < band->lo ? 2 : h > band->hi ? 4 : 0;
       }
   };
   mark(l1, left1);
@@ -134,13 +141,13 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   for (int j = 0; j < m; ++j) {
     const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[(j + 1) % m].bbox());
     // An edge outside the other locus's box, or wholly left of the side line, is skipped.
-    box2.push_back(CGAL::do_overlap(b, all1) && !(left2[j] && left2[(j + 1) % m]) ? b : CGAL::Bbox_2());
+    box2.push_back(CGAL::do_overlap(b, all1) && !(left2[j] & left2[(j + 1) % m]) ? b : CGAL::Bbox_2());
   }
   auto do_int = K().do_intersect_2_object();
   auto inter = K().intersect_2_object();
   for (int i = 0; i < n; ++i) {
     const int i1 = (i + 1) % n;
-    if (left1[i] && left1[i1]) continue;
+    if (left1[i] & left1[i1]) continue;
     const P& p0 = l1[i];
     const P& p1 = l1[i1];
     const CGAL::Bbox_2 b1 = p0.bbox() + p1.bbox();
@@ -300,8 +307,8 @@ std::optional<Vec2> place_rounded(const Element& d, const Element& e, Poly_view 
 
 template <class K>
 void locus_intersections(const std::vector<typename K::Point_2>& l1, const std::vector<typename K::Point_2>& l2,
-                         std::vector<typename K::Point_2>& out) {
-  detail::boundary_intersections<K>(l1, l2, out);
+                         std::vector<typename K::Point_2>& out, const Height_band* band) {
+  detail::boundary_intersections<K>(l1, l2, out, nullptr, nullptr, band);
 }
 
 template <class K>

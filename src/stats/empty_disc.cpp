@@ -17,23 +17,33 @@ namespace {
 // boundary inside (the nearest edge line), the distance to it outside. 1-Lipschitz, so
 // cells deep inside a particle are pruned by it as well as empty ones are found.
 double signed_polygon_distance(Vec2 q, Poly_view p) {
-  double depth2 = HUGE_VAL;  // squared distance to the nearest edge line, while inside
+  // Outside, the nearest point lies on an edge that faces q (q strictly right of it):
+  // only those are measured.
   bool inside = true;
-  for (int i = 0; i < p.n && inside; ++i) {
-    const Vec2 t = p[(i + 1) % p.n] - p[i];
-    const double c = cross(t, q - p[i]);
-    inside = c >= 0;
-    depth2 = std::min(depth2, c * c / norm2(t));
-  }
-  if (inside) return -std::sqrt(depth2);
   double best = HUGE_VAL;
   for (int i = 0; i < p.n; ++i) {
     const Vec2 a = p[i], t = p[(i + 1) % p.n] - a;
-    const double l2 = norm2(t);
-    const double u = l2 > 0 ? std::clamp(dot(q - a, t) / l2, 0.0, 1.0) : 0.0;
+    if (!(cross(t, q - a) < 0)) continue;
+    inside = false;
+    const double u = std::clamp(dot(q - a, t) / norm2(t), 0.0, 1.0);
     best = std::min(best, norm2(q - (a + u * t)));
   }
-  return std::sqrt(best);
+  if (!inside) return std::sqrt(best);
+  double depth2 = HUGE_VAL;  // squared distance to the nearest edge line
+  for (int i = 0; i < p.n; ++i) {
+    const Vec2 t = p[(i + 1) % p.n] - p[i];
+    const double c = cross(t, q - p[i]), l2 = norm2(t);
+    if (l2 > 0) depth2 = std::min(depth2, c * c / l2);
+  }
+  return -std::sqrt(depth2);
+}
+
+// q in the closed convex CCW polygon p (the sign of signed_polygon_distance, without
+// its divisions).
+bool in_convex(Vec2 q, Poly_view p) {
+  for (int i = 0; i < p.n; ++i)
+    if (cross(p[(i + 1) % p.n] - p[i], q - p[i]) < 0) return false;
+  return true;
 }
 
 struct Cell {
@@ -156,11 +166,18 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest, double cap
   if (m_obs.n > 0) {
     // Most points lie inside a particle, whose centre is then within its radius: that
     // particle alone gives g (particles do not overlap), so look for it first.
+    // With stop_below > 0, 0 will do for a point in a particle (it is >= g and below
+    // stop_below): its depth is not needed.
     double inside = 1;
+    const bool depth_needed = !(stop_below > 0);
     auto test = [&](int j) {
       if (inside <= 0) return;
       const double r = m_obs.radius[j];
       if (norm2(q - m_obs.centre[j]) > r * r) return;
+      if (!depth_needed) {
+        if (in_convex(q, m_obs.poly(j))) inside = 0, nearest = j;
+        return;
+      }
       const double d = signed_polygon_distance(q, m_obs.poly(j));
       if (d <= 0) {
         inside = d;
@@ -354,7 +371,7 @@ bool Room_witness::holds(const Clearance_field& f, double threshold) const {
 }
 
 double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
-                   long* evaluations, Room_witness* witness, double known_floor) {
+                   long* evaluations, Room_witness* witness, double known_floor, const Room_near* near) {
   const double spread = std::fabs(down.x) + std::fabs(down.y);
   auto low = [&](const Cell& c) { return -dot(c.c, down) - c.half * spread; };
   auto later = [&](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
@@ -384,6 +401,13 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
     for (int k = 0; k < 4; ++k) {
       const Vec2 p = child_centre(cell.c, cell.half, k);
       if (-dot(p, down) + h * spread < known_floor) continue;  // wholly below: pruned before
+      // Wholly beyond reach of `near` (distance is 1-Lipschitz; a relative margin for rounding).
+      if (near) {
+        // The disc around the polygon first: most cells are decided by it alone.
+        const double dc = norm(p - near->centre), hd = h * std::sqrt(2.0), lim = near->reach * (1 + 1e-12);
+        if (dc - near->radius - hd > lim) continue;
+        if (dc + hd > lim && signed_polygon_distance(p, near->poly) - hd > lim) continue;
+      }
       int jj = cell.j;
       const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold);
       q.push({p, h, g, b, jj});

@@ -5,11 +5,13 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "afpack/core/shape.h"
 #include "afpack/geometry/contact.h"
 #include "afpack/geometry/hull.h"
 #include "afpack/geometry/kernels.h"
+#include "afpack/geometry/locus.h"
 #include "afpack/geometry/placement.h"
 #include "gjk_oracle.h"
 
@@ -288,4 +290,51 @@ TEST(Placement, ReusedLociPlaceAsFreshOnes) {
   reuse_matches_fresh<Filtered_kernel>(reused);
   reuse_matches_fresh<EK>(reused);
   EXPECT_GT(reused, 1000);
+}
+
+// locus_intersections with a height band (the gravity heuristic's pairs): every point
+// the unbanded call reports inside the band is reported, bit for bit, and nothing is
+// reported that the unbanded call does not report. Random touching pairs, random bands
+// and "down" directions, all three kernels.
+template <class K>
+void band_keeps_the_band(long& skipped) {
+  Rng rng(11);
+  std::vector<typename K::Point_2> la, lb, all, banded;
+  for (int t = 0; t < 400; ++t) {
+    const auto pa = instance(make_random_convex(3 + (int)rng.below(8), rng), 1.0, 6.28 * rng.uniform01(), {0, 0});
+    const double d = 0.5 + 1.5 * rng.uniform01(), th = 6.28 * rng.uniform01();
+    const auto pb = instance(make_random_convex(3 + (int)rng.below(8), rng), 0.6 + 0.8 * rng.uniform01(),
+                             6.28 * rng.uniform01(), {d * std::cos(th), d * std::sin(th)});
+    const auto q = instance(make_random_convex(3 + (int)rng.below(8), rng), 0.5 + rng.uniform01(), 6.28 * rng.uniform01(), {0, 0});
+    minkowski_locus<K>(pv(pa), pv(q), la);
+    minkowski_locus<K>(pv(pb), pv(q), lb);
+    locus_intersections<K>(la, lb, all);
+    const double g = 6.28 * rng.uniform01();
+    Height_band band{{std::cos(g), std::sin(g)}};
+    band.lo = -2 + 3 * rng.uniform01();
+    band.hi = rng.below(4) == 0 ? HUGE_VAL : band.lo + 2 * rng.uniform01();
+    locus_intersections<K>(la, lb, banded, &band);
+    auto key = [](const typename K::Point_2& p) { return std::pair<double, double>{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; };
+    std::set<std::pair<double, double>> in_all, in_banded;
+    for (const auto& p : all) in_all.insert(key(p));
+    for (const auto& p : banded) in_banded.insert(key(p));
+    for (const auto& p : in_banded) {
+      EXPECT_TRUE(in_all.count(p)) << "trial " << t;
+    }
+    for (const auto& p : in_all) {
+      const double h = p.first * band.up.x + p.second * band.up.y;
+      if (h >= band.lo && h <= band.hi) {
+        EXPECT_TRUE(in_banded.count(p)) << "trial " << t << ", height " << h;
+      }
+    }
+    skipped += static_cast<long>(in_all.size() - in_banded.size());
+  }
+}
+
+TEST(Placement, LocusIntersectionsInABandAreThoseOfTheBand) {
+  long skipped = 0;
+  band_keeps_the_band<Fast_kernel>(skipped);
+  band_keeps_the_band<Filtered_kernel>(skipped);
+  band_keeps_the_band<EK>(skipped);
+  EXPECT_GT(skipped, 100);  // the band did leave points out
 }

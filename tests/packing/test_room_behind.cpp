@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "afpack/core/rng.h"
 #include "afpack/domain/locator.h"
 #include "afpack/io/outputs.h"
 #include "afpack/packing/particle_source.h"
@@ -204,4 +205,74 @@ TEST(RoomSearch, LowestRoomFromTheLastFloorIsTheSameSearch) {
   EXPECT_LT(with, without);  // the skip did skip
   std::printf("room floors: %ld evaluations from the last floor, %ld from none (%ld searches)\n", with, without,
               compared);
+}
+
+// lowest_room restricted to the points within reach of a source (Room_near: the gravity
+// heuristic's keys, where a polygon touching the source has its centroid). The claim:
+// the floor is still a lower bound of the height of every point within reach that has
+// room, and never lower than the unrestricted floor. Oracle: a grid of sample points,
+// their distance to the source computed here (edge by edge), their clearance by the
+// field. Sources: every 5th particle of half a gravity packing (the rest is room), and
+// random segments (walls).
+namespace {
+double distance_to(Vec2 q, Poly_view p) {
+  bool inside = p.n > 2;
+  double best = HUGE_VAL;
+  for (int i = 0; i < p.n; ++i) {
+    const Vec2 a = p[i], b = p[(i + 1) % p.n];
+    inside = inside && cross(b - a, q - a) >= 0;
+    const double t = std::clamp(dot(q - a, b - a) / norm2(b - a), 0.0, 1.0);
+    best = std::min(best, norm(q - (a + t * (b - a))));
+  }
+  return inside ? 0 : best;
+}
+}  // namespace
+
+TEST(RoomSearch, LowestRoomNearASourceBoundsTheRoomWithinReach) {
+  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
+  const Packing pk = pack(s.domain, s.params);
+  const Particle_set& ps = pk.particles;
+  const std::size_t m = ps.count() / 2;
+  ASSERT_GT(m, 30u);
+  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
+  const Domain_locator loc(s.domain, 2 * R);
+  Clearance_field f(loc, 2 * R);
+  f.update(prefix(ps, m));
+  const Vec2 down = s.params.gravity;
+  Rng rng(5);
+  Vec2 dlo, dhi;
+  s.domain.bbox(dlo, dhi);
+  long samples = 0, tighter = 0, cases = 0;
+  std::vector<Vec2> seg(2);
+  for (std::size_t i = 0; i < m + 40; i += (i < m ? 5 : 1)) {
+    Room_near near;
+    near.reach = R;
+    if (i < m) {
+      near.poly = ps.poly(i), near.centre = ps.center[i], near.radius = ps.radius[i];
+    } else {  // a random segment, as a wall chunk
+      for (Vec2& v : seg) v = {dlo.x + (dhi.x - dlo.x) * rng.uniform01(), dlo.y + (dhi.y - dlo.y) * rng.uniform01()};
+      near.poly = {seg.data(), 2}, near.centre = 0.5 * (seg[0] + seg[1]), near.radius = 0.5 * norm(seg[1] - seg[0]);
+    }
+    Vec2 lo = near.poly[0], hi = lo;
+    for (int k = 1; k < near.poly.n; ++k)
+      lo = {std::min(lo.x, near.poly[k].x), std::min(lo.y, near.poly[k].y)},
+      hi = {std::max(hi.x, near.poly[k].x), std::max(hi.y, near.poly[k].y)};
+    lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+    const double plain = lowest_room(f, threshold, lo, hi, down, resolution);
+    const double restricted = lowest_room(f, threshold, lo, hi, down, resolution, nullptr, nullptr, -HUGE_VAL, &near);
+    EXPECT_GE(restricted, plain) << "source " << i;
+    if (restricted > plain + resolution) ++tighter;
+    ++cases;
+    const double step = 0.25;
+    for (double x = lo.x; x <= hi.x; x += step)
+      for (double y = lo.y; y <= hi.y; y += step) {
+        const Vec2 q{x, y};
+        if (distance_to(q, near.poly) > R || f.eval(q) < threshold) continue;
+        ++samples;
+        EXPECT_GE(-dot(q, down), restricted) << "source " << i << " at " << x << ", " << y;
+      }
+  }
+  EXPECT_GT(samples, 1000);
+  EXPECT_GT(tighter, cases / 10);  // the restriction did raise floors
+  std::printf("room floors near a source: %ld of %ld raised, %ld sample points with room\n", tighter, cases, samples);
 }

@@ -72,9 +72,16 @@ std::optional<Vec2> place_rounded(const Element& d, const Element& e, Poly_view 
 /// each element with the particle's offsets) are l1 and l2: the points of the loci
 /// boundaries' intersection, a shared collinear piece contributing its end points. No
 /// side rule (Torres's candidates: any touching position, validated afterwards).
+/// With a band, edges wholly below band.lo or wholly above band.hi along band.up are
+/// skipped: only the points whose height dot(p, up) lies in [lo, hi] are sure to be
+/// reported (a caller that discards the others gets the same answer, sooner).
+struct Height_band {
+  Vec2 up;
+  double lo = -HUGE_VAL, hi = HUGE_VAL;
+};
 template <class K>
 void locus_intersections(const std::vector<typename K::Point_2>& l1, const std::vector<typename K::Point_2>& l2,
-                         std::vector<typename K::Point_2>& out);
+                         std::vector<typename K::Point_2>& out, const Height_band* band = nullptr);
 
 /// The point c on the segment origin -> origin + dir farthest along it such that the
 /// particle at c touches d (the first-front construction of Fig. 7A: P2 beside P1).

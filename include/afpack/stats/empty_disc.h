@@ -141,6 +141,14 @@ int room_block_level(const Clearance_field& g, double threshold);
 /// returned. Every cell below it was pruned then (the queue's cells all lay at or above
 /// it), so it still is: cells wholly below it are skipped unevaluated, with the same
 /// result.
+/// `near` (optional): only points within `reach` of this convex polygon (or segment,
+/// two vertices) count; cells wholly farther are pruned before g is evaluated.
+struct Room_near {
+  Poly_view poly;
+  double reach = HUGE_VAL;
+  Vec2 centre;        ///< with radius: a disc that holds poly
+  double radius = 0;
+};
 struct Room_witness {
   Vec2 centre;
   double half = -1;  ///< < 0: none (no room)
@@ -148,6 +156,6 @@ struct Room_witness {
 };
 double lowest_room(const Clearance_field& g, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
                    long* evaluations = nullptr, Room_witness* witness = nullptr,
-                   double known_floor = -HUGE_VAL);
+                   double known_floor = -HUGE_VAL, const Room_near* near = nullptr);
 
 }  // namespace afpack

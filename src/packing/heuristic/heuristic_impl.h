@@ -145,6 +145,7 @@ class Heuristic_packer : Placement_engine<K> {
   // Per polygon: loci cache (stamp per element), visited sources, evaluated pairs.
   unsigned m_stamp = 0;
   std::vector<unsigned> m_locus_stamp_p, m_locus_stamp_w;
+  std::vector<unsigned> m_visited;  // per particle: m_stamp once visited by this polygon's walk
   std::vector<int> m_locus_slot_p, m_locus_slot_w;
   std::deque<std::vector<P>> m_pool;  // a deque: references stay valid as it grows
   std::size_t m_pool_used = 0;
@@ -201,7 +202,13 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   ++m_out.stats.pairs_evaluated;
   const auto& la = locus(el_a, q.cand);
   const auto& lb = locus(el_b, q.cand);
-  locus_intersections<K>(la, lb, m_points);
+  // Only points between the pair's keys and the best so far are kept below: the loci
+  // edges wholly outside that band (with a tie band's margin) are not intersected.
+  Height_band band{-1.0 * m_p.gravity};
+  for (int el : {el_a, el_b})
+    if (el >= 0) band.lo = std::max(band.lo, m_pkey[el] - m_tie);
+  if (m_has_best) band.hi = m_best_h + 2 * m_tie;
+  locus_intersections<K>(la, lb, m_points, &band);
   for (const P& pt : m_points) {
     const Vec2 c{CGAL::to_double(pt.x()), CGAL::to_double(pt.y())};
     const double h = height(c);
@@ -285,16 +292,21 @@ template <class K>
 double Heuristic_packer<K>::room_floor(int sid) {
   const auto& ps = m_out.particles;
   m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
-  Vec2 lo, hi;
-  if (sid >= 0) {
-    const Poly_view v = ps.poly(sid);
-    bounding_box(v, lo, hi);
-  } else {
-    const Chunk& ch = m_chunks[-1 - sid];
-    lo = {std::min(ch.a.x, ch.b.x), std::min(ch.a.y, ch.b.y)};
-    hi = {std::max(ch.a.x, ch.b.x), std::max(ch.a.y, ch.b.y)};
-  }
+  // A polygon touching the source has its centroid within its circumradius of it: the
+  // room counts only there (Room_near), not in the whole box around it.
   const double r = m_reach * (1 + 1e-9);
+  Room_near near{{}, r, {}, 0};
+  Vec2 wall[2];
+  if (sid >= 0) {
+    near.poly = ps.poly(sid);
+    near.centre = ps.center[sid], near.radius = ps.radius[sid];
+  } else {
+    wall[0] = m_chunks[-1 - sid].a, wall[1] = m_chunks[-1 - sid].b;
+    near.poly = {wall, 2};
+    near.centre = 0.5 * (wall[0] + wall[1]), near.radius = 0.5 * norm(wall[1] - wall[0]) * (1 + 1e-12);
+  }
+  Vec2 lo, hi;
+  bounding_box(near.poly, lo, hi);
   // The threshold a little below the smallest inradius, so that the rounding of g
   // never prunes a valid centroid; the floor a tie band lower for the same reason.
   const double threshold = m_inradius_min * (1 - 1e-9);
@@ -310,7 +322,7 @@ double Heuristic_packer<K>::room_floor(int sid) {
   // can hold room now, so the search skips it (lowest_room's known_floor).
   const double f = lowest_room(*m_field, threshold, lo - Vec2{r, r}, hi + Vec2{r, r}, m_p.gravity,
                                tol::room_floor_resolution * m_inradius_min, &m_out.stats.room_evaluations, &memo.cell,
-                               same_search ? memo.found : -HUGE_VAL);
+                               same_search ? memo.found : -HUGE_VAL, &near);
   memo.threshold = threshold, memo.reach = m_reach, memo.floor = f - m_tie, memo.found = f;
   return f - m_tie;
 }
@@ -359,10 +371,14 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     ++m_out.stats.sources_visited;
 
     if (sid >= 0) {
+      m_visited[sid] = m_stamp;
       const Vec2 c = ps.center[sid];
       const double rq = ps.radius[sid] + D;
       m_grid.query(c, rq + m_rmax, [&](int j) {
-        if (j == sid || !m_pactive[j]) return;
+        // A pair of particles waits for the later of the two in key order: a valid point
+        // touching j lies at or above j's key, and the walk reaches j before it passes
+        // that key, or never needs it. Walls pair at once.
+        if (j == sid || !m_pactive[j] || m_visited[j] != m_stamp) return;
         if (norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(sid, j, q);
       });
@@ -417,6 +433,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   m_pkey.push_back(lowest - m_reach - m_tie);
   m_pactive.push_back(1);
   m_pdirty.push_back(1);
+  m_visited.push_back(0);
   m_pmemo.emplace_back();
   mark_dirty_near(m_best_c, q.cand.radius);
   add_source(id);
