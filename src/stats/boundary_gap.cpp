@@ -44,8 +44,16 @@ Boundary_gap boundary_gap(const Domain& d, const Particle_set& ps) {
     const int k = std::max(1, static_cast<int>(std::ceil(len / (0.25 * smin))));
     for (int i = 0; i < k; ++i) {
       const Vec2 p = s.a + ((i + 0.5) / k) * (s.b - s.a);
+      // Nearest particle: within rmax first (most samples have one), then within cap.
+      // A particle whose disc is no nearer than the best so far cannot be nearer: the
+      // minimum is the same as over all of them.
       double best = cap;
-      grid.query(p, cap + rmax, [&](int j) { best = std::min(best, point_polygon_distance(p, ps.poly(j))); });
+      auto nearer = [&](int j) {
+        if (norm(p - ps.center[j]) - ps.radius[j] >= best) return;
+        best = std::min(best, point_polygon_distance(p, ps.poly(j)));
+      };
+      grid.query(p, 2 * rmax, nearer);
+      if (best > rmax) grid.query(p, cap + rmax, nearer);
       sum += best;
       g.max = std::max(g.max, best);
       ++g.samples;
@@ -56,19 +64,27 @@ Boundary_gap boundary_gap(const Domain& d, const Particle_set& ps) {
   // Fitted particles that really touch a boundary line (Alg. 4 output).
   long fitted = 0, touching = 0;
   const auto segs = d.segments();
+  // Only a segment within 1e-9 of its size of one of its vertices makes a particle
+  // touch, and its vertices lie within rmax of its centre: the segments binned near the
+  // centre (all within the old filter below) decide it, not a scan of all of them.
+  std::vector<std::pair<Vec2, Vec2>> ends;
+  for (const Boundary_segment& s : segs) ends.push_back({s.a, s.b});
+  Segment_grid seg_grid;
+  seg_grid.init(lo, hi, 2 * rmax, ends);
   for (std::size_t i = 0; i < n; ++i) {
     if (!ps.fitted[i]) continue;
     ++fitted;
     const Poly_view v = ps.poly(i);
     double best = HUGE_VAL;
-    for (const Boundary_segment& s : segs) {
-      if (norm(s.a - ps.center[i]) > 2 * rmax + norm(s.b - s.a)) continue;
+    seg_grid.query(ps.center[i], 2 * rmax, [&](int k) {
+      const Boundary_segment& s = segs[k];
+      if (norm(s.a - ps.center[i]) > 2 * rmax + norm(s.b - s.a)) return;
       for (int k = 0; k < v.n; ++k) {
         const Vec2 t = s.b - s.a;
         const double u = std::clamp(dot(v[k] - s.a, t) / norm2(t), 0.0, 1.0);
         best = std::min(best, norm(v[k] - (s.a + u * t)));
       }
-    }
+    });
     if (best <= tol::touch_report * ps.size[i]) ++touching;
   }
   g.touching_fraction = fitted ? static_cast<double>(touching) / fitted : 1.0;

@@ -12,6 +12,9 @@
 #include "afpack/core/shape.h"
 #include "afpack/io/mesh_exports.h"
 #include "afpack/io/svg_plot.h"
+#include "afpack/packing/packing.h"
+#include "afpack/scene/scene.h"
+#include "afpack/stats/boundary_gap.h"
 #include "afpack/stats/packing_stats.h"
 
 using namespace afpack;
@@ -199,3 +202,61 @@ TEST(PackingStats, ParticlesVtuReadsBack) {
 }
 
 }  // namespace
+
+// The boundary gap of report.json searches the nearest particle in two growing boxes and
+// the touched segments in a segment grid. The claim: the same mean, max and touching
+// fraction as a scan of every particle and every segment. Oracle: that scan. Holed and
+// plain scenes, both forms.
+namespace {
+double scan_point_polygon(Vec2 p, Poly_view v) {
+  bool inside = true;
+  double best = HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) {
+    const Vec2 a = v[i], b = v[(i + 1) % v.n];
+    if (cross(b - a, p - a) < 0) inside = false;
+    best = std::min(best, segment_distance(p, a, b));
+  }
+  return inside ? 0.0 : best;
+}
+}  // namespace
+
+TEST(BoundaryGap, SameAsAScanOfEverything) {
+  for (const char* name : {"/data/hard/fine_holes.json", "/data/paper/ib_horseshoe.json", "/data/default.json"})
+    for (const char* method : {"closed", "open"}) {
+      Scene s = load_scene(std::string(AFPACK_SOURCE_DIR) + name);
+      s.params.method = method;
+      const Packing pk = pack(s.domain, s.params);
+      const Particle_set& ps = pk.particles;
+      const Boundary_gap g = boundary_gap(s.domain, ps);
+      double smin = HUGE_VAL, smean = 0, rmax = 0;
+      for (std::size_t i = 0; i < ps.count(); ++i)
+        smin = std::min(smin, ps.size[i]), smean += ps.size[i], rmax = std::max<double>(rmax, ps.radius[i]);
+      smean /= ps.count();
+      double sum = 0, mx = 0;
+      long samples = 0;
+      for (const Boundary_segment& sg : s.domain.segments()) {
+        const int k = std::max(1, static_cast<int>(std::ceil(norm(sg.b - sg.a) / (0.25 * smin))));
+        for (int i = 0; i < k; ++i) {
+          const Vec2 p = sg.a + ((i + 0.5) / k) * (sg.b - sg.a);
+          double best = 4 * rmax;
+          for (std::size_t j = 0; j < ps.count(); ++j) best = std::min(best, scan_point_polygon(p, ps.poly(j)));
+          sum += best, mx = std::max(mx, best), ++samples;
+        }
+      }
+      long fitted = 0, touching = 0;
+      for (std::size_t i = 0; i < ps.count(); ++i) {
+        if (!ps.fitted[i]) continue;
+        ++fitted;
+        double best = HUGE_VAL;
+        for (const Boundary_segment& sg : s.domain.segments())
+          for (int k = 0; k < ps.poly(i).n; ++k) best = std::min(best, segment_distance(ps.poly(i)[k], sg.a, sg.b));
+        if (best <= 1e-9 * ps.size[i]) ++touching;
+      }
+      const std::string what = std::string(name) + " " + method;
+      EXPECT_EQ(g.samples, samples) << what;
+      EXPECT_EQ(g.max, mx / smean) << what;
+      EXPECT_NEAR(g.mean, sum / samples / smean, 1e-12) << what;  // summed in the same order
+      ASSERT_GT(fitted, 10) << what;
+      EXPECT_EQ(g.touching_fraction, static_cast<double>(touching) / fitted) << what;
+    }
+}
