@@ -2,6 +2,9 @@
 // the plotting module's SVG (well-formed XML, the marks, the axis ranges).
 #include <gtest/gtest.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2_algorithms.h>
+#include <CGAL/squared_distance_2.h>
 #include <boost/property_tree/ptree.hpp>
 #include <boost/property_tree/xml_parser.hpp>
 #include <cmath>
@@ -208,15 +211,18 @@ TEST(PackingStats, ParticlesVtuReadsBack) {
 // fraction as a scan of every particle and every segment. Oracle: that scan. Holed and
 // plain scenes, both forms.
 namespace {
+// Distance from p to the polygon (0 inside) by CGAL's own predicates and distances: an
+// implementation independent of the one in boundary_gap.cpp.
 double scan_point_polygon(Vec2 p, Poly_view v) {
-  bool inside = true;
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  std::vector<K::Point_2> pts;
+  for (int i = 0; i < v.n; ++i) pts.emplace_back(v[i].x, v[i].y);
+  const K::Point_2 q(p.x, p.y);
+  if (CGAL::bounded_side_2(pts.begin(), pts.end(), q, K()) != CGAL::ON_UNBOUNDED_SIDE) return 0;
   double best = HUGE_VAL;
-  for (int i = 0; i < v.n; ++i) {
-    const Vec2 a = v[i], b = v[(i + 1) % v.n];
-    if (cross(b - a, p - a) < 0) inside = false;
-    best = std::min(best, segment_distance(p, a, b));
-  }
-  return inside ? 0.0 : best;
+  for (int i = 0; i < v.n; ++i)
+    best = std::min(best, std::sqrt(CGAL::squared_distance(q, K::Segment_2(pts[i], pts[(i + 1) % v.n]))));
+  return best;
 }
 }  // namespace
 
@@ -254,8 +260,8 @@ TEST(BoundaryGap, SameAsAScanOfEverything) {
       }
       const std::string what = std::string(name) + " " + method;
       EXPECT_EQ(g.samples, samples) << what;
-      EXPECT_EQ(g.max, mx / smean) << what;
-      EXPECT_NEAR(g.mean, sum / samples / smean, 1e-12) << what;  // summed in the same order
+      EXPECT_NEAR(g.max, mx / smean, 1e-12) << what;  // distances rounded differently
+      EXPECT_NEAR(g.mean, sum / samples / smean, 1e-12) << what;
       ASSERT_GT(fitted, 10) << what;
       EXPECT_EQ(g.touching_fraction, static_cast<double>(touching) / fitted) << what;
     }
