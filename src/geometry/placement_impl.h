@@ -106,23 +106,26 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   const int n = static_cast<int>(l1.size()), m = static_cast<int>(l2.size());
   auto orient = K().orientation_2_object();
   // Out-codes per vertex (bit 0: strictly left of the side line; 1: below the band;
-  // 2: above it): an edge whose two ends share a bit cannot reach what is kept.
-  thread_local std::vector<char> left1, left2;
-  auto mark = [&](const std::vector<P>& l, std::vector<char>& left) {
-    left.assign(l.size(), 0);
-    if (side_a)
-      for (std::size_t i = 0; i < l.size(); ++i) {
+  // 2: above it): an edge whose two ends share a bit cannot reach what is kept. Computed
+  // on first use: most edges of a long locus (a hole's piece) fail the box test first.
+  thread_local std::vector<signed char> left1, left2;
+  left1.assign(l1.size(), -1);
+  left2.assign(l2.size(), -1);
+  auto code = [&](const std::vector<P>& l, std::vector<signed char>& left, int i) {
+    if (left[i] < 0) {
+      signed char c = 0;
+      if (side_a) {
         const Rounding_for<K> rounding;
-        left[i] = bool(orient(*side_a, *side_b, l[i]) == CGAL::LEFT_TURN);
+        c = bool(orient(*side_a, *side_b, l[i]) == CGAL::LEFT_TURN);
       }
-    if (band)
-      for (std::size_t i = 0; i < l.size(); ++i) {
+      if (band) {
         const double h = dot(approx_vec(l[i]), band->up);
-        left[i] |= h < band->lo ? 2 : h > band->hi ? 4 : 0;
+        c |= h < band->lo ? 2 : h > band->hi ? 4 : 0;
       }
+      left[i] = c;
+    }
+    return left[i];
   };
-  mark(l1, left1);
-  mark(l2, left2);
   thread_local std::vector<CGAL::Bbox_2> box2;
   box2.clear();
   // Whole-locus boxes: an edge of one locus outside the other's box meets nothing.
@@ -141,17 +144,17 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   for (int j = 0; j < m; ++j) {
     const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[(j + 1) % m].bbox());
     // An edge outside the other locus's box, or wholly left of the side line, is skipped.
-    box2.push_back(CGAL::do_overlap(b, all1) && !(left2[j] & left2[(j + 1) % m]) ? b : CGAL::Bbox_2());
+    box2.push_back(CGAL::do_overlap(b, all1) && !(code(l2, left2, j) & code(l2, left2, (j + 1) % m)) ? b
+                                                                                              : CGAL::Bbox_2());
   }
   auto do_int = K().do_intersect_2_object();
   auto inter = K().intersect_2_object();
   for (int i = 0; i < n; ++i) {
     const int i1 = (i + 1) % n;
-    if (left1[i] & left1[i1]) continue;
     const P& p0 = l1[i];
     const P& p1 = l1[i1];
     const CGAL::Bbox_2 b1 = p0.bbox() + p1.bbox();
-    if (!CGAL::do_overlap(b1, all2)) continue;
+    if (!CGAL::do_overlap(b1, all2) || (code(l1, left1, i) & code(l1, left1, i1))) continue;
     const S s1(p0, p1);
     for (int j = 0; j < m; ++j) {
       const int j1 = (j + 1) % m;
