@@ -217,7 +217,14 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
     if ((el_a >= 0 && h < m_pkey[el_a]) || (el_b >= 0 && h < m_pkey[el_b])) continue;
     // A centroid on or behind a wall it touches is outside (a valid one is an inradius in).
     if (behind(el_a, c) || behind(el_b, c)) continue;
-    const double score = m_density ? density_score(q.cand, c, el_a, el_b) : 0.0;
+    double score = 0;
+    if (m_density) {
+      // Density scores every candidate before validating any: one blocked by a particle
+      // would be skipped by settle() anyway, and the test costs less than the score.
+      instance(q.cand, c, m_tmp);
+      if (blocked({m_tmp.data(), (int)m_tmp.size()}, c, q.cand.radius, el_a, el_b)) continue;
+      score = density_score(q.cand, c, el_a, el_b);
+    }
     m_heap.push({score, h, across(c), m_seq++, c, el_a, el_b});
   }
 }
