@@ -302,7 +302,10 @@ double Heuristic_packer<K>::room_floor(int sid) {
   const auto& ps = m_out.particles;
   m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
   // A polygon touching the source has its centroid within its circumradius of it: the
-  // room counts only there (Room_near), not in the whole box around it.
+  // room counts only there (Room_near), not in the whole box around it. Gravity only:
+  // density visits every source whatever its key, and a different key changes the order
+  // in which a pair is found (wall first or particle first), which decides the order of
+  // the two sources the polygon is linked to in its spaces.
   const double r = m_reach * (1 + 1e-9);
   Room_near near{{}, r, {}, 0};
   Vec2 wall[2];
@@ -331,7 +334,7 @@ double Heuristic_packer<K>::room_floor(int sid) {
   // can hold room now, so the search skips it (lowest_room's known_floor).
   const double f = lowest_room(*m_field, threshold, lo - Vec2{r, r}, hi + Vec2{r, r}, m_p.gravity,
                                tol::room_floor_resolution * m_inradius_min, &m_out.stats.room_evaluations, &memo.cell,
-                               same_search ? memo.found : -HUGE_VAL, &near);
+                               same_search ? memo.found : -HUGE_VAL, m_density ? nullptr : &near);
   memo.threshold = threshold, memo.reach = m_reach, memo.floor = f - m_tie, memo.found = f;
   return f - m_tie;
 }
@@ -384,10 +387,12 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       const Vec2 c = ps.center[sid];
       const double rq = ps.radius[sid] + D;
       m_grid.query(c, rq + m_rmax, [&](int j) {
-        // A pair of particles waits for the later of the two in key order: a valid point
-        // touching j lies at or above j's key, and the walk reaches j before it passes
-        // that key, or never needs it. Walls pair at once.
-        if (j == sid || !m_pactive[j] || m_visited[j] != m_stamp) return;
+        // Gravity: a pair of particles waits for the later of the two in key order: a
+        // valid point touching j lies at or above j's key, and the walk reaches j before
+        // it passes that key, or never needs it. Walls pair at once. Density visits every
+        // source and pairs at once: the order in which a point touching three elements is
+        // found decides which two the polygon is linked to (its spaces).
+        if (j == sid || !m_pactive[j] || (!m_density && m_visited[j] != m_stamp)) return;
         if (norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(sid, j, q);
       });
