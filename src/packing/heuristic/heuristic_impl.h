@@ -30,8 +30,8 @@
 //    key above it: the first valid point is the lowest, and the search stops when the
 //    keys pass it (plus the tie band);
 //  - a source's partners come from the particle grid and the boundary locator (only
-//    those closer than the polygon's diameter can both be touched); a pair of particles
-//    is evaluated when the walk reaches the later of the two, and only the loci edges
+//    those closer than the polygon's diameter can both be touched); in gravity a pair of
+//    particles is evaluated when the walk reaches the later of the two, and only the loci edges
 //    within the pair's height band (its keys to the best so far) are intersected;
 //  - walls enter the queue in chunks of at most 2 R_max, so that a long wall's
 //    partners and room are found locally; a pair still uses the whole wall's locus.
