@@ -135,7 +135,8 @@ class Heuristic_packer : Placement_engine<K> {
   std::pair<int, int> space_of(int el) const {
     return el >= 0 ? std::pair<int, int>{m_part_elem[el], -1} : m_seg_elem[wall_of(el)];
   }
-  double density_score(const Candidate& cand, Vec2 c, int el_a, int el_b);
+  /// The score of the polygon v (placed) touching el_a and el_b.
+  double density_score(Poly_view v, int el_a, int el_b);
 
   std::vector<Chunk> m_chunks;
   std::vector<int> m_seg_active;  // per segment: active chunks
@@ -171,7 +172,6 @@ class Heuristic_packer : Placement_engine<K> {
   Incremental_spaces m_spaces;
   std::vector<int> m_part_elem;                 // per particle: its spaces element
   std::vector<std::pair<int, int>> m_seg_elem;  // per wall segment: (ring element, edge)
-  std::vector<Vec2> m_qtmp;
   double m_no_cut = 0;
   std::chrono::steady_clock::time_point m_t0;  // the packing's start (--time-limit)
 };
@@ -224,8 +224,9 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
       // Density scores every candidate before validating any: one blocked by a particle
       // would be skipped by settle() anyway, and the test costs less than the score.
       instance(q.cand, c, m_tmp);
-      if (blocked({m_tmp.data(), (int)m_tmp.size()}, c, q.cand.radius, el_a, el_b)) continue;
-      score = density_score(q.cand, c, el_a, el_b);
+      const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+      if (blocked(v, c, q.cand.radius, el_a, el_b)) continue;
+      score = density_score(v, el_a, el_b);
     }
     m_heap.push({score, h, across(c), m_seq++, c, el_a, el_b});
   }
@@ -263,9 +264,7 @@ void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
 }
 
 template <class K>
-double Heuristic_packer<K>::density_score(const Candidate& cand, Vec2 c, int el_a, int el_b) {
-  instance(cand, c, m_qtmp);
-  const Poly_view v{m_qtmp.data(), (int)m_qtmp.size()};
+double Heuristic_packer<K>::density_score(Poly_view v, int el_a, int el_b) {
   const auto [ea, wa] = space_of(el_a);
   const auto [eb, wb] = space_of(el_b);
   m_spaces.set_polygon(v);
