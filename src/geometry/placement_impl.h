@@ -126,7 +126,11 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
     }
     return left[i];
   };
-  thread_local std::vector<CGAL::Bbox_2> box2;
+  // The edges of l2 that can meet anything, with their boxes, in index order: against a
+  // hole piece's long locus most edges lie outside the particle locus's box, and the
+  // inner loop then runs over the few left (the pairs tested, and their order, are those
+  // of the full scan).
+  thread_local std::vector<std::pair<int, CGAL::Bbox_2>> box2;
   box2.clear();
   // Whole-locus boxes: an edge of one locus outside the other's box meets nothing.
   CGAL::Bbox_2 all1 = l1[0].bbox(), all2 = l2[0].bbox();
@@ -144,9 +148,9 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   for (int j = 0; j < m; ++j) {
     const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[(j + 1) % m].bbox());
     // An edge outside the other locus's box, or wholly left of the side line, is skipped.
-    box2.push_back(CGAL::do_overlap(b, all1) && !(code(l2, left2, j) & code(l2, left2, (j + 1) % m)) ? b
-                                                                                              : CGAL::Bbox_2());
+    if (CGAL::do_overlap(b, all1) && !(code(l2, left2, j) & code(l2, left2, (j + 1) % m))) box2.push_back({j, b});
   }
+  if (box2.empty()) return;
   auto do_int = K().do_intersect_2_object();
   auto inter = K().intersect_2_object();
   for (int i = 0; i < n; ++i) {
@@ -156,9 +160,9 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
     const CGAL::Bbox_2 b1 = p0.bbox() + p1.bbox();
     if (!CGAL::do_overlap(b1, all2) || (code(l1, left1, i) & code(l1, left1, i1))) continue;
     const S s1(p0, p1);
-    for (int j = 0; j < m; ++j) {
+    for (const auto& [j, b2] : box2) {
       const int j1 = (j + 1) % m;
-      if (!CGAL::do_overlap(b1, box2[j])) continue;  // an empty box never overlaps
+      if (!CGAL::do_overlap(b1, b2)) continue;
       const S s2(l2[j], l2[j1]);
       // Nearly collinear overlapping edges (a lattice whose coordinates were rounded):
       // their overlap's end points are candidates too, as they would be exactly.

@@ -47,19 +47,28 @@ bool Placement_engine<K>::contained(Poly_view v, Vec2 c, double r) {
 // in its active area (Eq. 8-10); +inf otherwise.
 template <class K>
 double Placement_engine<K>::line_distance(Poly_view v, int s) const {
-  const Boundary_segment& b = m_segs[s];
-  const Vec2 t = b.b - b.a;
-  const double len = norm(t);
-  const Vec2 n{-t.y / len, t.x / len};  // inner normal: domain on the left
-  double dmin = HUGE_VAL, pmin = HUGE_VAL, pmax = -HUGE_VAL;
+  return in_active_area(v, s) ? line_height(v, s) : HUGE_VAL;
+}
+
+template <class K>
+double Placement_engine<K>::line_height(Poly_view v, int s) const {
+  const Vec2 a = m_segs[s].a, n = m_seg_frame[s].n;
+  double dmin = HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) dmin = std::min(dmin, dot(v[i] - a, n));
+  return dmin;
+}
+
+template <class K>
+bool Placement_engine<K>::in_active_area(Poly_view v, int s) const {
+  const Vec2 a = m_segs[s].a, t = m_seg_frame[s].t;
+  const double len = m_seg_frame[s].len;
+  double pmin = HUGE_VAL, pmax = -HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
-    dmin = std::min(dmin, dot(v[i] - b.a, n));
-    const double p = dot(v[i] - b.a, t) / len;
+    const double p = dot(v[i] - a, t) / len;
     pmin = std::min(pmin, p);
     pmax = std::max(pmax, p);
   }
-  if (pmax < 0 || pmin > len) return HUGE_VAL;
-  return dmin;
+  return !(pmax < 0 || pmin > len);
 }
 
 // Outside the active area of segment s: the Euclidean gap between the particle and the

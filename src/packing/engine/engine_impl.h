@@ -86,6 +86,10 @@ class Placement_engine {
   bool crosses(Poly_view v, int s);
   bool contained(Poly_view v, Vec2 c, double r);
   double line_distance(Poly_view v, int s) const;  // Eq. 6-10
+  // Its two parts: the Eq. 6 height of the particle's lowest vertex over the line, and
+  // whether the particle is in the segment's active area (Eq. 8-10).
+  double line_height(Poly_view v, int s) const;
+  bool in_active_area(Poly_view v, int s) const;
   double segment_gap(Poly_view v, int s) const;
   bool touches_by_construction(int s, int d, int e) const;
   Vec2 inner_normal(int s) const;
@@ -135,6 +139,11 @@ class Placement_engine {
   bool m_repair_wall_rounding = false;
   std::vector<Boundary_segment> m_segs;
   std::vector<std::array<Vec2, 2>> m_seg_pts;  // the same, as 2-gons for Element::segment
+  struct Seg_frame {
+    Vec2 t, n;   // b - a, and the unit inner normal (the domain on the left)
+    double len;  // |b - a|
+  };
+  std::vector<Seg_frame> m_seg_frame;  // per segment: line_distance's frame, once
   std::unique_ptr<Domain_locator> m_loc;  // boundary segments binned, local exact point location
   std::size_t m_max_verts = 0;            // the most vertices one particle can have
   Particle_grid m_grid;
@@ -152,7 +161,12 @@ std::size_t Placement_engine<K>::init_engine() {
   const double rmax = m_src.max_radius();
   m_loc = std::make_unique<Domain_locator>(m_dom, 2 * rmax);
   m_segs = m_loc->segments();
-  for (const auto& b : m_segs) m_seg_pts.push_back({b.a, b.b});
+  for (const auto& b : m_segs) {
+    m_seg_pts.push_back({b.a, b.b});
+    const Vec2 t = b.b - b.a;
+    const double len = norm(t);
+    m_seg_frame.push_back({t, Vec2{-t.y / len, t.x / len}, len});
+  }
   m_grid.init(lo, hi, 2 * rmax, std::max<std::int64_t>(1 << 16, 4 * m_p.max_particles));
   m_dom_mag = std::max({std::fabs(lo.x), std::fabs(lo.y), std::fabs(hi.x), std::fabs(hi.y)});
   m_out.particles.first.push_back(0);

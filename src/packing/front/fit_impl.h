@@ -44,6 +44,7 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
     da = d2;
   } else {
     if (!m_p.grow_to_boundary) return Fit::ok;
+    if (!can_reach_line(d, e, cand, s, hi_bound)) return Fit::ok;  // the eval at hi would not reach
     a = lam_n;
     fa = d1 - band_mid(a);
     da = d1;
@@ -116,12 +117,13 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
     bool crossing = false;
     for (int s : m_segs_near) {
       if (touches_by_construction(s, d, e)) continue;
-      const double dist = line_distance(v, s);
-      if (dist == HUGE_VAL) continue;
-      if (dist < 0 && crosses(v, s)) {
+      // line_distance(v, s), its active-area part only where the height may decide.
+      const double dist = this->line_height(v, s);
+      if (dist < 0) {
+        if (!this->in_active_area(v, s) || !crosses(v, s)) continue;
         if (!crossing || dist < td) { target = s; td = dist; }
         crossing = true;
-      } else if (!crossing && round == 0 && m_p.grow_to_boundary && dist >= 0 && dist < td) {
+      } else if (!crossing && round == 0 && m_p.grow_to_boundary && dist < td && this->in_active_area(v, s)) {
         target = s;
         td = dist;
       }
@@ -142,6 +144,32 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
     upper = cand.size;
   }
   return Fit::reject;  // still crossing after fit_max_lines re-fits
+}
+
+// Can the particle, grown to size `hi` and placed touching d and e, reach the line of
+// segment s? Its reference point then lies in both d ⊕ (-Q) and e ⊕ (-Q), so its
+// height over the line is at least max(h_d, h_e) - max_b b.n (h_x: the lowest vertex
+// of element x over the line, b: Q's offsets, n: the line's inner normal), and Q
+// reaches the line only if that is at most -min_b b.n. Hence a necessary condition:
+// max(h_d, h_e) <= Q's width along n. 97 % of the grow attempts near 300 curved holes
+// cannot reach (one placement each, at hi, to find out); most fail this test.
+template <class K>
+bool Front_packer<K>::can_reach_line(int d, int e, const Candidate& cand, int s, double hi) {
+  const Vec2 a = m_segs[s].a, n = inner_normal(s);
+  double lo = HUGE_VAL, up = -HUGE_VAL;
+  for (Vec2 b : cand.offsets) lo = std::min(lo, dot(b, n)), up = std::max(up, dot(b, n));
+  const double width = (up - lo) * (hi / cand.size);
+  double h = -HUGE_VAL;
+  for (int el : {d, e}) {
+    pieces(el, m_pd);
+    double he = HUGE_VAL;
+    for (const Element& x : m_pd)
+      for (int i = 0; i < x.poly.n; ++i) he = std::min(he, dot(x.poly[i] - a, n));
+    h = std::max(h, he);
+  }
+  // A margin far above the rounding of either side (relative 1e-9 of the magnitudes).
+  const double margin = 1e-9 * (width + std::fabs(h) + norm(a) + cand.radius);
+  return h <= width + margin;
 }
 
 template <class K>
@@ -220,10 +248,13 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
           if (!pc) continue;
           Vec2 q = *pc;
           if (cross(re - rd, q - rd) >= 0) continue;  // not on the front's empty side
+          // Most of these points overlap a third particle (300 curved holes: 6 042 of 7 808):
+          // certify() would find it overlapped too, and the next point is tried.
+          instance(cand, q, m_tmp);
+          const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+          if (blocked(v, q, cand.radius, el, -2)) continue;
           int wq = w;
           if (piece >= 0) {  // the piece's segment it touches: the nearest of those near
-            instance(cand, q, m_tmp);
-            const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
             Vec2 lo, hi;
             bounding_box(v, lo, hi);
             const double m = 1e-9 * cand.radius;  // rounding keeps the touched one this close

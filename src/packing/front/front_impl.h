@@ -34,7 +34,7 @@ class Front_packer : Placement_engine<K> {
   using E = Placement_engine<K>;
   using E::fast, E::wall_elem, E::wall_of, E::pieces, E::ref, E::instance, E::overlaps_compound_piece,
       E::near_segments, E::crosses, E::contained, E::line_distance, E::touches_by_construction, E::inner_normal,
-      E::overlapped, E::repair, E::certify, E::accept, E::out_of_time;
+      E::overlapped, E::blocked, E::repair, E::certify, E::accept, E::out_of_time;
   using E::m_dom, E::m_p, E::m_src, E::m_out, E::m_scratch, E::m_pd, E::m_pe, E::m_tmp, E::m_segs_near, E::m_over,
       E::m_segs, E::m_seg_pts, E::m_loc, E::m_grid, E::m_dom_mag, E::m_ib_pieces, E::m_ib_ref, E::m_max_verts;
 
@@ -93,6 +93,7 @@ class Front_packer : Placement_engine<K> {
   Fit fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound);  // Alg. 4
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted);  // Fig. 10, Eq. 17-18
   bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c);        // Fig. 4B
+  bool can_reach_line(int d, int e, const Candidate& cand, int s, double hi);  // a bound for Alg. 4's growing
   // The convex piece of a hole (convex_partition) that has segment s as an edge, -1 for
   // the outer ring's segments; built at the first call.
   int hole_piece(int s);
