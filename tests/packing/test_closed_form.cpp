@@ -93,6 +93,35 @@ TEST(ClosedForm, BoundaryFitsTouchTheBoundary) {
   }
 }
 
+// A hole's convex piece joins the front once a particle is placed against it (Fig. 4B):
+// the particles after it go against the piece directly, around the hole. Before, each
+// one crossed the hole, failed its fit and fell back again: as many fall-back placements
+// as particles touching the holes (fine_holes: 61 for 53 closed, 43 for 47 open); now
+// fewer than half as many.
+TEST(ClosedForm, CurvedHolesJoinTheFront) {
+  for (const char* method : {"closed", "open"}) {
+    Scene s = load_scene(data + "hard/fine_holes.json");
+    s.params.method = method;
+    const Packing pk = pack(s.domain, s.params);
+    EXPECT_TRUE(certify(s.domain, pk.particles).certified()) << method;
+    std::vector<Boundary_segment> hole_segs;
+    for (const Boundary_segment& b : s.domain.segments())
+      if (b.ring > 0) hole_segs.push_back(b);
+    long touching = 0;
+    for (std::size_t i = 0; i < pk.particles.count(); ++i) {
+      const Poly_view v = pk.particles.poly(i);
+      double best = HUGE_VAL;
+      for (const Boundary_segment& b : hole_segs)
+        for (int k = 0; k < v.n; ++k)
+          best = std::min({best, segment_distance(v[k], b.a, b.b), segment_distance(b.a, v[k], v[(k + 1) % v.n]),
+                           segment_distance(b.b, v[k], v[(k + 1) % v.n])});
+      touching += best <= 1e-9 * pk.particles.size[i];
+    }
+    EXPECT_GT(touching, 40) << method;  // 9 rings of 64 segments 0.25 long; particles 1-1.2
+    EXPECT_LT(2 * pk.stats.wall_placements, touching) << method;
+  }
+}
+
 TEST(ClosedForm, SameSceneAndSeedGiveByteIdenticalParticles) {
   Scene s = load_scene(data + "default.json");
   const std::string a = particles_wkt(pack(s.domain, s.params).particles);

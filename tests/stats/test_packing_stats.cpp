@@ -255,7 +255,10 @@ TEST(BoundaryGap, SameAsAScanOfEverything) {
         ++fitted;
         double best = HUGE_VAL;
         for (const Boundary_segment& sg : s.domain.segments())
-          for (int k = 0; k < ps.poly(i).n; ++k) best = std::min(best, segment_distance(ps.poly(i)[k], sg.a, sg.b));
+          for (int k = 0; k < ps.poly(i).n; ++k) {
+            const Vec2 p = ps.poly(i)[k], q = ps.poly(i)[(k + 1) % ps.poly(i).n];
+            best = std::min({best, segment_distance(p, sg.a, sg.b), segment_distance(sg.a, p, q), segment_distance(sg.b, p, q)});
+          }
         if (best <= 1e-9 * ps.size[i]) ++touching;
       }
       const std::string what = std::string(name) + " " + method;

@@ -91,6 +91,10 @@ double Placement_engine<K>::segment_gap(Poly_view v, int s) const {
 template <class K>
 bool Placement_engine<K>::touches_by_construction(int s, int d, int e) const {
   if (s == wall_of(d) || s == wall_of(e)) return true;
+  // Placed against a hole's convex piece (exactly, on its locus): clear of all its edges.
+  if ((piece_of(d) >= 0 || piece_of(e) >= 0) && m_seg_piece[s] >= 0 &&
+      (m_seg_piece[s] == piece_of(d) || m_seg_piece[s] == piece_of(e)))
+    return true;
   return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
 }
 
@@ -99,6 +103,45 @@ template <class K>
 Vec2 Placement_engine<K>::inner_normal(int s) const {
   const Vec2 t = m_segs[s].b - m_segs[s].a;
   return (1.0 / norm(t)) * Vec2{-t.y, t.x};
+}
+
+template <class K>
+int Placement_engine<K>::hole_piece(int s) {
+  if (m_seg_piece.empty()) {
+    m_seg_piece.assign(m_segs.size(), -1);
+    // Segments come ring by ring (Domain::segments): hole k of region g from its first.
+    for (std::size_t base = 0; base < m_segs.size();) {
+      const Boundary_segment& b0 = m_segs[base];
+      const Ring& h = b0.ring > 0 ? m_dom.regions[b0.region].holes[b0.ring - 1] : m_dom.regions[b0.region].outer;
+      if (b0.ring > 0) {
+        std::vector<Ring> parts = convex_partition(h);
+        // Piece edge p -> q (CCW) is the hole's segment q -> p (CW): by vertex index.
+        std::map<std::pair<double, double>, int> index;
+        if (parts.size() > 1)
+          for (std::size_t i = 0; i < h.size(); ++i) index[{h[i].x, h[i].y}] = static_cast<int>(i);
+        for (Ring& r : parts) {
+          Hole_piece hp{std::move(r), {}, {}};
+          hp.ref = polygon_centroid({hp.ring.data(), (int)hp.ring.size()});
+          const int n = static_cast<int>(h.size());
+          for (int i = 0; i < static_cast<int>(hp.ring.size()); ++i) {
+            int seg = i;  // one piece: the whole hole reversed, its edges are all the segments
+            if (parts.size() > 1) {
+              const int ip = index.at({hp.ring[i].x, hp.ring[i].y});
+              const Vec2 q = hp.ring[(i + 1) % hp.ring.size()];
+              const int iq = index.at({q.x, q.y});
+              if (ip != (iq + 1) % n) continue;  // a diagonal of the partition
+              seg = iq;
+            }
+            hp.segs.push_back(static_cast<int>(base) + seg);
+            m_seg_piece[base + seg] = static_cast<int>(m_hole_pieces.size());
+          }
+          m_hole_pieces.push_back(std::move(hp));
+        }
+      }
+      base += h.size();
+    }
+  }
+  return m_seg_piece[s];
 }
 
 }  // namespace afpack::detail

@@ -60,7 +60,7 @@ Vec2 Placement_engine<K>::away(Vec2 c, int d, int e, int wall) const {
   }
   for (int el : {d, e}) {
     if (el == -2) continue;
-    if (el <= -10) {
+    if (el <= -10 && piece_of(el) < 0) {
       if (wall_of(el) != wall) u = u + inner_normal(wall_of(el));
       continue;
     }
@@ -82,7 +82,7 @@ bool Placement_engine<K>::still_overlaps(const Candidate& cand, Vec2 c, int d, i
   if (wall >= 0 && crosses(v, wall)) return true;
   for (int el : {d, e}) {
     if (el == -2) continue;
-    if (el <= -10) {
+    if (el <= -10 && piece_of(el) < 0) {
       if (crosses(v, wall_of(el))) return true;
       continue;
     }

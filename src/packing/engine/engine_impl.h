@@ -10,6 +10,7 @@
 #include <cfloat>
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -42,11 +43,17 @@ class Placement_engine {
   std::size_t init_engine();
 
   // ---- elements: >= 0 a particle id; -1 the interior boundary P0; <= -10 wall -10 - s
+  // for the segments s, then the holes' convex pieces k (hole_piece) at -10 - nsegs - k.
   static int wall_elem(int s) { return -10 - s; }
-  static int wall_of(int elem) { return elem <= -10 ? -10 - elem : -1; }
+  int wall_of(int elem) const { return elem <= -10 && -10 - elem < nsegs() ? -10 - elem : -1; }
+  int piece_elem(int k) const { return -10 - nsegs() - k; }
+  int piece_of(int elem) const { return elem <= -10 - nsegs() ? -10 - nsegs() - elem : -1; }
+  int nsegs() const { return static_cast<int>(m_segs.size()); }
   void pieces(int elem, std::vector<Element>& out) const {
     out.clear();
     if (elem >= 0) out.push_back(Element::polygon(m_out.particles.poly(elem), m_out.particles.center[elem]));
+    else if (const int k = piece_of(elem); k >= 0)
+      out.push_back(Element::polygon({m_hole_pieces[k].ring.data(), (int)m_hole_pieces[k].ring.size()}, m_hole_pieces[k].ref));
     else if (elem <= -10) out.push_back(Element::segment(m_seg_pts[wall_of(elem)].data()));
     else
       for (const Ring& r : m_ib_pieces) out.push_back(Element::polygon({r.data(), (int)r.size()}, m_ib_ref));
@@ -56,8 +63,9 @@ class Placement_engine {
   Vec2 ref(int el, int other = -2) const {
     if (el >= 0) return m_out.particles.center[el];
     if (el == -1) return m_ib_ref;
+    if (const int k = piece_of(el); k >= 0) return m_hole_pieces[k].ref;
     const auto& w = m_seg_pts[wall_of(el)];
-    if (other == -2 || other <= -10) return 0.5 * (w[0] + w[1]);
+    if (other == -2 || wall_of(other) >= 0) return 0.5 * (w[0] + w[1]);
     const Vec2 o = ref(other), t = w[1] - w[0];
     const double u = std::clamp(dot(o - w[0], t) / norm2(t), 0.0, 1.0);
     return w[0] + u * t;
@@ -92,6 +100,16 @@ class Placement_engine {
   bool in_active_area(Poly_view v, int s) const;
   double segment_gap(Poly_view v, int s) const;
   bool touches_by_construction(int s, int d, int e) const;
+  // The convex piece of a hole (convex_partition) that has segment s as an edge, -1 for
+  // the outer ring's segments; built at the first call.
+  int hole_piece(int s);
+  struct Hole_piece {
+    Ring ring;              // CCW
+    Vec2 ref;               // its centroid
+    std::vector<int> segs;  // the hole's segments among its edges
+  };
+  std::vector<Hole_piece> m_hole_pieces;
+  std::vector<int> m_seg_piece;  // per segment: index into m_hole_pieces or -1
   Vec2 inner_normal(int s) const;
 
   // ---- certification (certify_impl.h) -------------------------------------------------

@@ -172,45 +172,6 @@ bool Front_packer<K>::can_reach_line(int d, int e, const Candidate& cand, int s,
   return h <= width + margin;
 }
 
-template <class K>
-int Front_packer<K>::hole_piece(int s) {
-  if (m_seg_piece.empty()) {
-    m_seg_piece.assign(m_segs.size(), -1);
-    // Segments come ring by ring (Domain::segments): hole k of region g from its first.
-    for (std::size_t base = 0; base < m_segs.size();) {
-      const Boundary_segment& b0 = m_segs[base];
-      const Ring& h = b0.ring > 0 ? m_dom.regions[b0.region].holes[b0.ring - 1] : m_dom.regions[b0.region].outer;
-      if (b0.ring > 0) {
-        std::vector<Ring> parts = convex_partition(h);
-        // Piece edge p -> q (CCW) is the hole's segment q -> p (CW): by vertex index.
-        std::map<std::pair<double, double>, int> index;
-        if (parts.size() > 1)
-          for (std::size_t i = 0; i < h.size(); ++i) index[{h[i].x, h[i].y}] = static_cast<int>(i);
-        for (Ring& r : parts) {
-          Hole_piece hp{std::move(r), {}, {}};
-          hp.ref = polygon_centroid({hp.ring.data(), (int)hp.ring.size()});
-          const int n = static_cast<int>(h.size());
-          for (int i = 0; i < static_cast<int>(hp.ring.size()); ++i) {
-            int seg = i;  // one piece: the whole hole reversed, its edges are all the segments
-            if (parts.size() > 1) {
-              const int ip = index.at({hp.ring[i].x, hp.ring[i].y});
-              const Vec2 q = hp.ring[(i + 1) % hp.ring.size()];
-              const int iq = index.at({q.x, q.y});
-              if (ip != (iq + 1) % n) continue;  // a diagonal of the partition
-              seg = iq;
-            }
-            hp.segs.push_back(static_cast<int>(base) + seg);
-            m_seg_piece[base + seg] = static_cast<int>(m_hole_pieces.size());
-          }
-          m_hole_pieces.push_back(std::move(hp));
-        }
-      }
-      base += h.size();
-    }
-  }
-  return m_seg_piece[s];
-}
-
 // When the front segment's particle cannot be fitted near the boundary, place it
 // against one of the two front particles and the nearest boundary line instead
 // (Fig. 4B), on the front's empty side: this fills the gaps the fits leave.
@@ -218,7 +179,8 @@ int Front_packer<K>::hole_piece(int s) {
 // than one segment: beside a short segment of a fine curved ring a particle touching
 // only that segment mostly crosses the next one (300 holes of 64 vertices: 526 of
 // 20 000 such placements were valid). The wall it then touches is the piece's segment
-// nearest to it.
+// nearest to it, and the piece joins the front beside the new particle (run()): the
+// particles after it are placed against the piece directly.
 template <class K>
 bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c) {
   near_segments(c0, 2 * cand.radius, m_walls);
@@ -232,6 +194,7 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
   for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
     const int w = order[k].second, piece = hole_piece(w);
     if (piece >= 0 && std::count(tried, tried + 3, piece)) continue;  // that piece again
+    if (piece >= 0 && (piece == piece_of(d) || piece == piece_of(e))) continue;  // place_on's own pair
     tried[k] = piece;
     const Vec2 two[2] = {m_segs[w].a, m_segs[w].b};
     const Element obstacle =
@@ -270,6 +233,7 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
             c = q;
             m_fb_el = el;
             m_fb_wall = wq;
+            m_fb_piece = piece;
             return true;
           }
         }

@@ -34,9 +34,10 @@ class Front_packer : Placement_engine<K> {
   using E = Placement_engine<K>;
   using E::fast, E::wall_elem, E::wall_of, E::pieces, E::ref, E::instance, E::overlaps_compound_piece,
       E::near_segments, E::crosses, E::contained, E::line_distance, E::touches_by_construction, E::inner_normal,
-      E::overlapped, E::blocked, E::repair, E::certify, E::accept, E::out_of_time;
+      E::hole_piece, E::piece_of, E::piece_elem, E::overlapped, E::blocked, E::repair, E::certify, E::accept, E::out_of_time;
   using E::m_dom, E::m_p, E::m_src, E::m_out, E::m_scratch, E::m_pd, E::m_pe, E::m_tmp, E::m_segs_near, E::m_over,
-      E::m_segs, E::m_seg_pts, E::m_loc, E::m_grid, E::m_dom_mag, E::m_ib_pieces, E::m_ib_ref, E::m_max_verts;
+      E::m_segs, E::m_seg_pts, E::m_loc, E::m_grid, E::m_dom_mag, E::m_ib_pieces, E::m_ib_ref, E::m_max_verts,
+      E::m_hole_pieces, E::m_seg_piece;
 
  public:
   Front_packer(const Domain& dom, const Pack_params& p) : E(dom, p) {}
@@ -94,9 +95,6 @@ class Front_packer : Placement_engine<K> {
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted);  // Fig. 10, Eq. 17-18
   bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c);        // Fig. 4B
   bool can_reach_line(int d, int e, const Candidate& cand, int s, double hi);  // a bound for Alg. 4's growing
-  // The convex piece of a hole (convex_partition) that has segment s as an edge, -1 for
-  // the outer ring's segments; built at the first call.
-  int hole_piece(int s);
 
   // ---- front --------------------------------------------------------------------------
   int new_node(int elem) {
@@ -138,7 +136,7 @@ class Front_packer : Placement_engine<K> {
   // (a, b) to the front nodes the new particle goes between (it touches m_fb_el and the
   // wall, so the nodes between those two are covered). False if the wall is not near.
   bool bridge_wall(int dn, int en, int& a, int& b) {
-    const int we = wall_elem(m_fb_wall);
+    const int we = m_fb_piece >= 0 ? piece_elem(m_fb_piece) : wall_elem(m_fb_wall);
     const int el_node = m_fb_el == m_nodes[dn].elem ? dn : en;
     // Walk back from d (wall -> n -> el) or forward from e (el -> n -> wall).
     for (const bool back : {true, false}) {
@@ -230,13 +228,7 @@ class Front_packer : Placement_engine<K> {
   };
   std::priority_queue<Heap_entry> m_heap;
   int m_fb_el = -2, m_fb_wall = -1;  // what the last wall_fallback placed against
-  struct Hole_piece {
-    Ring ring;              // CCW
-    Vec2 ref;               // its centroid
-    std::vector<int> segs;  // the hole's segments among its edges
-  };
-  std::vector<Hole_piece> m_hole_pieces;
-  std::vector<int> m_seg_piece;  // per segment: index into m_hole_pieces or -1
+  int m_fb_piece = -1;               // ... and the hole piece that wall is an edge of (or -1)
   int m_layer_wall = -2;             // open form, layers: the first layer's wall element (-2: none)
   const bool m_trace = std::getenv("AFPACK_TRACE") != nullptr;  // front-update log on stderr
 };
@@ -409,6 +401,20 @@ Packing Front_packer<K>::run() {
         link(a, n);
         link(n, b);
         ++m_front_size;
+        // P0, when the front conforms to it, is an element of its own (-1): not twice.
+        const bool p0 = !m_ib_pieces.empty() && m_segs[m_fb_wall].region == m_p.ib_region &&
+                        m_segs[m_fb_wall].ring == m_p.ib_hole + 1;
+        if (fallback && !bridged && m_fb_piece >= 0 && !p0) {
+          // The hole piece joins the front beside n, on the side away from the particle
+          // n was placed against (d -> n -> H -> e, or d -> H -> n -> e): the next
+          // particles go against it directly (place_on), around the hole, instead of
+          // each crossing it, failing its fit and falling back again.
+          const int h = new_node(piece_elem(m_fb_piece));
+          if (m_fb_el == d) link(n, h), link(h, b);
+          else link(a, h), link(h, n);
+          ++m_front_size;
+          schedule(h);
+        }
         m_nodes[a].dead = false;
         schedule(a);
         schedule(n);
