@@ -62,7 +62,7 @@ class Room_behind_front {
   long rounds() const { return m_rounds; }
   long evaluations() const { return m_evals; }
 
-  static constexpr std::size_t batch = 4096;  ///< particles between rounds, at least
+  static constexpr std::size_t batch = 1024;  ///< particles between rounds, at least
 
  private:
   void feed(const Particle_set& ps);
