@@ -114,6 +114,7 @@ TEST(EmptyDisc, MatchesABruteForceOracle) {
   check_led_against_brute("paper/ib_horseshoe.json", 60);  // a partial packing: big voids
   check_led_against_brute("hard/l_shape.json", 1000000);
   check_led_against_brute("hard/holes_touching.json", 30);
+  check_led_against_brute("hard/fine_holes.json", 3);  // far from particles: the boundary in growing discs
 }
 
 TEST(DomainLocator, AgreesWithTheGlobalExactTest) {
