@@ -161,6 +161,12 @@ void Domain::validate(const std::string& src) {
 
 std::vector<Boundary_segment> Domain::segments() const {
   std::vector<Boundary_segment> s;
+  std::size_t total = 0;
+  for (const Region& g : regions) {
+    total += g.outer.size();
+    for (const Ring& h : g.holes) total += h.size();
+  }
+  s.reserve(total);
   for (std::size_t g = 0; g < regions.size(); ++g)
     for (std::size_t k = 0; k <= regions[g].holes.size(); ++k) {
       const Ring& r = k == 0 ? regions[g].outer : regions[g].holes[k - 1];

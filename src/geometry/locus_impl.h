@@ -79,9 +79,19 @@ void merge_locus(Poly_view a, const Negated_shape<K>& nb, std::vector<typename K
   using P = typename K::Point_2;
   using V = typename K::Vector_2;
   const Rounding_for<K> rounding;  // no double arithmetic below: one scope for the merge
+  // A's vertices as kernel points: made on the fly where a point is two doubles (a hole
+  // piece's locus is built per candidate: 64 copies each), copied once where making one
+  // costs (Epeck's lazy points, the interval kernel).
+  constexpr bool plain = std::is_same<typename K::FT, double>::value;
   thread_local std::vector<P> pa;  // reused capacity: no allocation in the hot path
-  pa.clear();
-  for (int i = 0; i < a.n; ++i) pa.emplace_back(a[i].x, a[i].y);
+  if (!plain) {
+    pa.clear();
+    for (int i = 0; i < a.n; ++i) pa.emplace_back(a[i].x, a[i].y);
+  }
+  auto vertex_a = [&](int k) -> P {
+    if constexpr (plain) return P(a[k].x, a[k].y);
+    else return pa[k];
+  };
   const std::vector<P>& pb = nb.p;
   const int n = a.n, m = static_cast<int>(pb.size());
   const int ia = lowest_vertex(a, 1), ib = nb.lowest;
@@ -89,20 +99,25 @@ void merge_locus(Poly_view a, const Negated_shape<K>& nb, std::vector<typename K
   auto add = K().construct_translated_point_2_object();
   const P origin = CGAL::ORIGIN;
   out.clear();
+  out.reserve(static_cast<std::size_t>(n + m));
   int i = 0, j = 0;
+  P pi = vertex_a(ia % n);
   while (i < n || j < m) {
-    const P& pi = pa[(ia + i) % n];
     const P& pj = pb[(ib + j) % m];
     out.push_back(add(pi, vec(origin, pj)));
     int take;  // -1: edge of A, +1: edge of B, 0: both (parallel, same direction)
+    P next = pi;
     if (i == n) take = 1;
-    else if (j == m) take = -1;
     else {
-      const V ea = vec(pi, pa[(ia + i + 1) % n]);
-      const V eb = vec(pj, pb[(ib + j + 1) % m]);
-      take = compare_angle<K>(ea, eb);
+      next = vertex_a((ia + i + 1) % n);
+      if (j == m) take = -1;
+      else {
+        const V ea = vec(pi, next);
+        const V eb = vec(pj, pb[(ib + j + 1) % m]);
+        take = compare_angle<K>(ea, eb);
+      }
     }
-    if (take <= 0) ++i;
+    if (take <= 0) ++i, pi = next;
     if (take >= 0) ++j;
   }
 }

@@ -179,6 +179,8 @@ std::size_t Placement_engine<K>::init_engine() {
   const double rmax = m_src.max_radius();
   m_loc = std::make_unique<Domain_locator>(m_dom, 2 * rmax);
   m_segs = m_loc->segments();
+  m_seg_pts.reserve(m_segs.size());
+  m_seg_frame.reserve(m_segs.size());
   for (const auto& b : m_segs) {
     m_seg_pts.push_back({b.a, b.b});
     const Vec2 t = b.b - b.a;
