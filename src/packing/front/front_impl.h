@@ -402,9 +402,11 @@ Packing Front_packer<K>::run() {
         link(n, b);
         ++m_front_size;
         // P0, when the front conforms to it, is an element of its own (-1): not twice.
-        const bool p0 = !m_ib_pieces.empty() && m_segs[m_fb_wall].region == m_p.ib_region &&
-                        m_segs[m_fb_wall].ring == m_p.ib_hole + 1;
-        if (fallback && !bridged && m_fb_piece >= 0 && !p0) {
+        auto p0 = [&] {
+          return !m_ib_pieces.empty() && m_segs[m_fb_wall].region == m_p.ib_region &&
+                 m_segs[m_fb_wall].ring == m_p.ib_hole + 1;
+        };
+        if (fallback && !bridged && m_fb_piece >= 0 && !p0()) {
           // The hole piece joins the front beside n, on the side away from the particle
           // n was placed against (d -> n -> H -> e, or d -> H -> n -> e): the next
           // particles go against it directly (place_on), around the hole, instead of
