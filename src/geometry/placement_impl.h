@@ -197,8 +197,9 @@ std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, 
   if (eseg && !dseg) re = detail::nearest_on_segment(e.poly[0], e.poly[1], rd);
   const bool side_rule = !(dseg && eseg) && !(rd == re);
   const P prd(rd.x, rd.y), pre(re.x, re.y);
-  // Each locus from the cache of the last two if the same element and offsets made it
-  // (the same points: merge_locus is deterministic), else built into the other slot.
+  // Each locus from the cache of the last few if the same element and offsets made it
+  // (the same points: merge_locus is deterministic), else built into the slot used least
+  // recently (not the other locus's).
   thread_local detail::Negated_shape<K> nb;  // -B once for both loci
   bool prepared = false;
   auto same = [](const std::vector<Vec2>& v, Poly_view p) {
@@ -210,9 +211,15 @@ std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, 
     // Not under Epeck: a lazy point whose exact value an earlier call computed has a
     // tighter approximation, which could round a later candidate differently.
     if (std::is_same<K, CGAL::Epeck>::value) return -1;
-    for (int k = 0; k < 2; ++k)
+    for (int k = 0; k < Placement_scratch<K>::cached; ++k)
       if (same(scratch.cache[k].element, a) && same(scratch.cache[k].shape, shape)) return k;
     return -1;
+  };
+  auto victim = [&](int keep) {
+    int v = keep == 0 ? 1 : 0;
+    for (int k = 0; k < Placement_scratch<K>::cached; ++k)
+      if (k != keep && scratch.cache[k].used < scratch.cache[v].used) v = k;
+    return v;
   };
   auto build = [&](int k, Poly_view a) {
     if (!prepared) nb.prepare(shape);
@@ -228,8 +235,10 @@ std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, 
   };
   int kd = find(d.poly), ke = find(e.poly);
   scratch.loci_reused += (kd >= 0) + (ke >= 0);
-  if (kd < 0) build(kd = ke == 0 ? 1 : 0, d.poly);
-  if (ke < 0 && (ke = find(e.poly)) < 0) build(ke = 1 - kd, e.poly);
+  if (kd < 0) build(kd = victim(ke), d.poly);
+  if (ke < 0 && (ke = find(e.poly)) < 0) build(ke = victim(kd), e.poly);
+  scratch.cache[kd].used = ++scratch.clock;
+  scratch.cache[ke].used = ++scratch.clock;
   detail::boundary_intersections<K>(scratch.cache[kd].locus, scratch.cache[ke].locus, scratch.candidates,
                                     side_rule ? &prd : nullptr, side_rule ? &pre : nullptr);
   auto orient = K().orientation_2_object();

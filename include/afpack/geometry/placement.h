@@ -23,15 +23,20 @@ struct Element {
 template <class K>
 struct Placement_scratch {
   std::vector<typename K::Point_2> locus_d, locus_e, candidates;
-  /// The last two loci place() built, with the element and particle offsets they came
+  /// The last loci place() built, with the element and particle offsets they came
   /// from (compared by value: an element's storage may be reused for another): a front
   /// update or the next front segment shares one element with the attempt before
   /// (Issue 12: each locus once per front update).
   struct Cached_locus {
     std::vector<Vec2> element, shape;
     std::vector<typename K::Point_2> locus;
+    long used = 0;  // when last used (scratch's clock)
   };
-  Cached_locus cache[2];
+  /// Near a hole the same candidate goes against the hole's piece before and after its
+  /// fits (other sizes, other loci): four slots keep the piece's 70-vertex locus.
+  static constexpr int cached = 4;
+  Cached_locus cache[cached];
+  long clock = 0;
   long loci_built = 0, loci_reused = 0;
   // Exact kernel only: place_rounded() tries interval arithmetic first (same result, bit for bit);
   // tries and fallbacks to Epeck are counted. Off: Epeck throughout (the test oracle).
