@@ -90,14 +90,23 @@ int Domain_locator::side(Vec2 p) const {
 }
 
 double Domain_locator::distance(Vec2 p, double limit) const {
-  double best = limit;
-  const double cells = std::pow(std::min(2 * limit, m_diam) / m_grid.index().side() + 2, 2);
-  if (cells > static_cast<double>(m_segs.size())) {  // a box wider than there are segments
-    for (const auto& s : m_segs) best = std::min(best, segment_distance(p, s.a, s.b));
+  // In growing discs, the same minimum: the nearest segment is usually near, and a disc
+  // as wide as the domain visits every segment (19 200 in the 300-hole domain: 40 us a
+  // call, and verifying one particle there took 1.1 s in the empty-disc search).
+  auto within = [&](double r) {
+    double best = r;
+    const double cells = std::pow(std::min(2 * r, m_diam) / m_grid.index().side() + 2, 2);
+    if (cells > static_cast<double>(m_segs.size())) {  // a box wider than there are segments
+      for (const auto& s : m_segs) best = std::min(best, segment_distance(p, s.a, s.b));
+      return best;
+    }
+    m_grid.query(p, r, [&](int s) { best = std::min(best, segment_distance(p, m_segs[s].a, m_segs[s].b)); });
     return best;
+  };
+  for (double r = std::min(limit, 4 * m_grid.index().side());; r = std::min(4 * r, limit)) {
+    const double d = within(r);
+    if (d < r || r >= limit) return d;
   }
-  m_grid.query(p, limit, [&](int s) { best = std::min(best, segment_distance(p, m_segs[s].a, m_segs[s].b)); });
-  return best;
 }
 
 }  // namespace afpack

@@ -79,11 +79,7 @@ Boundary_gap boundary_gap(const Domain& d, const Particle_set& ps) {
     seg_grid.query(ps.center[i], 2 * rmax, [&](int k) {
       const Boundary_segment& s = segs[k];
       if (norm(s.a - ps.center[i]) > 2 * rmax + norm(s.b - s.a)) return;
-      // The particle's vertices against the segment, and the segment's ends against the
-      // particle's edges (a fine curved ring touches a particle's edge with its vertex).
-      for (int k = 0; k < v.n; ++k)
-        best = std::min({best, segment_distance(v[k], s.a, s.b), segment_distance(s.a, v[k], v[(k + 1) % v.n]),
-                         segment_distance(s.b, v[k], v[(k + 1) % v.n])});
+      best = std::min(best, polygon_segment_gap(v, s.a, s.b));
     });
     if (best <= tol::touch_report * ps.size[i]) ++touching;
   }

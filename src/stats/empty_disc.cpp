@@ -245,14 +245,7 @@ double Clearance_field::far_eval(Vec2 q, int& nearest) const {
     far = m_far;
   }
   nearest = -1;
-  // The boundary's distance in growing discs (the same minimum): an unlimited query
-  // visits every segment, 19 200 in the 300-hole domain, 40 us per evaluation, and a
-  // packing of one particle there took 1.1 s to verify.
-  double best = HUGE_VAL;
-  for (double lim = m_loc.grid().index().side();; lim *= 4) {
-    best = m_loc.distance(q, lim);
-    if (best < lim || lim >= m_loc.diameter()) break;
-  }
+  double best = m_loc.distance(q, HUGE_VAL);
   namespace bgi = boost::geometry::index;
   // The k nearest centres; if the k-th could still hold a nearer particle, 4k.
   std::vector<Far_index::Value> near;

@@ -2,6 +2,7 @@
 // fits really touch, deterministic, and every kernel mode runs it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -22,6 +23,22 @@ Verify_report certify(const Domain& d, const Particle_set& ps) {
 }
 
 class PaperScene : public ::testing::TestWithParam<std::string> {};
+
+// The particle-segment distance: a vertex of one against the other (a ring's vertex on
+// the particle's edge, near a fine curved hole), in long double.
+double particle_segment_distance(Poly_view v, Vec2 a, Vec2 b) {
+  auto dist = [](Vec2 p, Vec2 a, Vec2 b) {
+    const long double tx = (long double)b.x - a.x, ty = (long double)b.y - a.y;
+    const long double px = (long double)p.x - a.x, py = (long double)p.y - a.y;
+    long double u = (px * tx + py * ty) / (tx * tx + ty * ty);
+    u = u < 0 ? 0 : (u > 1 ? 1 : u);
+    return std::hypot(px - u * tx, py - u * ty);
+  };
+  long double best = HUGE_VALL;
+  for (int k = 0; k < v.n; ++k)
+    best = std::min({best, dist(v[k], a, b), dist(a, v[k], v[(k + 1) % v.n]), dist(b, v[k], v[(k + 1) % v.n])});
+  return static_cast<double>(best);
+}
 
 }  // namespace
 
@@ -70,22 +87,9 @@ TEST(ClosedForm, BoundaryFitsTouchTheBoundary) {
     for (std::size_t i = 0; i < pk.particles.count(); ++i) {
       if (!pk.particles.fitted[i]) continue;
       ++fitted;
-      const Poly_view v = pk.particles.poly(i);
-      // The particle-segment distance: a vertex of one against the other (a ring's vertex
-      // on the particle's edge, near a fine curved hole), in long double.
-      auto dist = [](Vec2 p, Vec2 a, Vec2 b) {
-        const long double tx = (long double)b.x - a.x, ty = (long double)b.y - a.y;
-        const long double px = (long double)p.x - a.x, py = (long double)p.y - a.y;
-        long double u = (px * tx + py * ty) / (tx * tx + ty * ty);
-        u = u < 0 ? 0 : (u > 1 ? 1 : u);
-        return std::hypot(px - u * tx, py - u * ty);
-      };
-      long double best = HUGE_VALL;
-      for (const Boundary_segment& b : segs)
-        for (int k = 0; k < v.n; ++k)
-          best = std::min({best, dist(v[k], b.a, b.b), dist(b.a, v[k], v[(k + 1) % v.n]),
-                           dist(b.b, v[k], v[(k + 1) % v.n])});
-      EXPECT_LE((double)best, 1e-9 * pk.particles.size[i]) << name << " particle " << i + 1;
+      double best = HUGE_VAL;
+      for (const Boundary_segment& b : segs) best = std::min(best, particle_segment_distance(pk.particles.poly(i), b.a, b.b));
+      EXPECT_LE(best, 1e-9 * pk.particles.size[i]) << name << " particle " << i + 1;
     }
     EXPECT_GT(fitted, 5) << name;
     EXPECT_GT(pk.stats.boundary_fits, 0) << name;
@@ -109,12 +113,8 @@ TEST(ClosedForm, CurvedHolesJoinTheFront) {
       if (b.ring > 0) hole_segs.push_back(b);
     long touching = 0;
     for (std::size_t i = 0; i < pk.particles.count(); ++i) {
-      const Poly_view v = pk.particles.poly(i);
       double best = HUGE_VAL;
-      for (const Boundary_segment& b : hole_segs)
-        for (int k = 0; k < v.n; ++k)
-          best = std::min({best, segment_distance(v[k], b.a, b.b), segment_distance(b.a, v[k], v[(k + 1) % v.n]),
-                           segment_distance(b.b, v[k], v[(k + 1) % v.n])});
+      for (const Boundary_segment& b : hole_segs) best = std::min(best, particle_segment_distance(pk.particles.poly(i), b.a, b.b));
       touching += best <= 1e-9 * pk.particles.size[i];
     }
     EXPECT_GT(touching, 40) << method;  // 9 rings of 64 segments 0.25 long; particles 1-1.2

@@ -2,6 +2,7 @@
 // boundary. Exact modes read these doubles as exact inputs (they never store
 // constructed values), so no exact number grows along the front (CGAL-NOTES).
 #pragma once
+#include <algorithm>
 #include <cmath>
 
 namespace afpack {
@@ -34,5 +35,17 @@ struct Poly_view {
   int n = 0;
   const Vec2& operator[](int i) const { return p[i]; }
 };
+
+/// The gap between the polygon v and the segment ab when they do not cross: the nearest
+/// points pair a vertex of one with an edge of the other (a fine curved ring touches a
+/// particle's edge with its vertex).
+inline double polygon_segment_gap(Poly_view v, Vec2 a, Vec2 b) {
+  double g = HUGE_VAL;
+  for (int i = 0; i < v.n; ++i) {
+    const Vec2 p = v[i], q = v[(i + 1) % v.n];
+    g = std::min({g, segment_distance(p, a, b), segment_distance(a, p, q), segment_distance(b, p, q)});
+  }
+  return g;
+}
 
 }  // namespace afpack

@@ -76,13 +76,7 @@ bool Placement_engine<K>::in_active_area(Poly_view v, int s) const {
 // with the other).
 template <class K>
 double Placement_engine<K>::segment_gap(Poly_view v, int s) const {
-  const Boundary_segment& b = m_segs[s];
-  double g = HUGE_VAL;
-  for (int i = 0; i < v.n; ++i) {
-    const Vec2 p = v[i], q = v[(i + 1) % v.n];
-    g = std::min({g, segment_distance(p, b.a, b.b), segment_distance(b.a, p, q), segment_distance(b.b, p, q)});
-  }
-  return g;
+  return polygon_segment_gap(v, m_segs[s].a, m_segs[s].b);
 }
 
 // Walls that are d or e, and P0's ring when P0 is d or e: the particle touches them by
@@ -92,9 +86,8 @@ template <class K>
 bool Placement_engine<K>::touches_by_construction(int s, int d, int e) const {
   if (s == wall_of(d) || s == wall_of(e)) return true;
   // Placed against a hole's convex piece (exactly, on its locus): clear of all its edges.
-  if ((piece_of(d) >= 0 || piece_of(e) >= 0) && m_seg_piece[s] >= 0 &&
-      (m_seg_piece[s] == piece_of(d) || m_seg_piece[s] == piece_of(e)))
-    return true;
+  const int pd = piece_of(d), pe = piece_of(e);
+  if ((pd >= 0 || pe >= 0) && m_seg_piece[s] >= 0 && (m_seg_piece[s] == pd || m_seg_piece[s] == pe)) return true;
   return (d == -1 || e == -1) && m_segs[s].region == m_p.ib_region && m_segs[s].ring == m_p.ib_hole + 1;
 }
 
@@ -120,7 +113,7 @@ int Placement_engine<K>::hole_piece(int s) {
         if (parts.size() > 1)
           for (std::size_t i = 0; i < h.size(); ++i) index[{h[i].x, h[i].y}] = static_cast<int>(i);
         for (Ring& r : parts) {
-          Hole_piece hp{std::move(r), {}, {}};
+          Hole_piece hp{std::move(r), {}};
           hp.ref = polygon_centroid({hp.ring.data(), (int)hp.ring.size()});
           const int n = static_cast<int>(h.size());
           for (int i = 0; i < static_cast<int>(hp.ring.size()); ++i) {
@@ -132,7 +125,6 @@ int Placement_engine<K>::hole_piece(int s) {
               if (ip != (iq + 1) % n) continue;  // a diagonal of the partition
               seg = iq;
             }
-            hp.segs.push_back(static_cast<int>(base) + seg);
             m_seg_piece[base + seg] = static_cast<int>(m_hole_pieces.size());
           }
           m_hole_pieces.push_back(std::move(hp));

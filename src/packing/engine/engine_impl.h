@@ -104,9 +104,8 @@ class Placement_engine {
   // the outer ring's segments; built at the first call.
   int hole_piece(int s);
   struct Hole_piece {
-    Ring ring;              // CCW
-    Vec2 ref;               // its centroid
-    std::vector<int> segs;  // the hole's segments among its edges
+    Ring ring;  // CCW
+    Vec2 ref;   // its centroid
   };
   std::vector<Hole_piece> m_hole_pieces;
   std::vector<int> m_seg_piece;  // per segment: index into m_hole_pieces or -1
