@@ -8,9 +8,11 @@ namespace afpack::detail {
 
 // Alg. 4: the size at which the particle touches d, e and segment s, by secant steps on
 // the gap (fit_gap_to) where the paper halves the bracket. Returns ok with cand resized
-// and c placed, the gap to s in [0, fit_gap * size] (or at a jump of the gap, below).
+// and c placed, the gap to s in [0, fit_gap * size] (or at a jump of the gap, below);
+// `gap` is then fit_gap_to of the particle as returned.
 template <class K>
-typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound) {
+typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound,
+                                                           double hi_bound, double& gap) {
   ++m_out.stats.boundary_fits;
   auto eval = [&](double lam, Vec2& at, double& dist) {
     ++m_out.stats.fit_placements;
@@ -30,6 +32,7 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
   // b (fb NaN when b could not be placed).
   double a, b, fa, fb, da;
   Vec2 ca = c;
+  gap = d1;
   if (d1 >= 0 && d1 <= tau1) return Fit::ok;
   auto band_mid = [](double lam) { return 0.5 * tol::fit_gap * lam; };
   if (d1 < 0) {
@@ -39,7 +42,7 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
     if (!eval(lo_bound, at, d2) || d2 < 0) return Fit::reject;  // even lambda_l overlaps
     a = lo_bound;
     ca = at;
-    if (d2 <= tol::fit_gap * lo_bound) { c = at; return Fit::ok; }
+    if (d2 <= tol::fit_gap * lo_bound) { c = at; gap = d2; return Fit::ok; }
     fa = d2 - band_mid(a);
     da = d2;
   } else {
@@ -81,9 +84,9 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
       ap = a, fap = fa;
       a = lam;
       ca = at;
+      da = d3;
       if (d3 <= tol::fit_gap * lam) break;
       fa = d3 - band_mid(lam);
-      da = d3;
     }
     halve = b - a > 0.5 * width && !(fa < 0.5 * fa0);
     width = b - a;
@@ -91,6 +94,7 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
   }
   cand.resize(a);
   c = ca;
+  gap = da;
   return Fit::ok;
 }
 
@@ -133,14 +137,20 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
     // particle crossing a wall of the front is not fitted (Eq. 19, Alg. 4) but re-placed
     // against its neighbour and that wall, which lifts the ends of the layers.
     if (crossing && m_open && !m_p.lifting_fix && m_segs[target].ring == 0) return Fit::reject;
-    if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper) == Fit::reject)
+    const Vec2 c_before = c;
+    const double size_before = cand.size;
+    double gap;
+    if (fit_to_line(d, e, cand, c, target, lo, crossing ? std::min(upper, cand.size) : upper, gap) == Fit::reject)
       return Fit::reject;
-    instance(cand, c, m_tmp);
-    const double gap = fit_gap_to({m_tmp.data(), (int)m_tmp.size()}, target);
     // The last fit decides: a re-fit against another line (a corner) re-places the
     // particle, which then no longer touches the line fitted before.
     fitted = gap >= 0 && gap <= tol::touch_report * cand.size;
+    if (m_trace) instance(cand, c, m_tmp);
     if (m_trace) std::fprintf(stderr, "fit round %d target %d gap %g size %g at (%g, %g) line %g\n", round, target, gap, cand.size, c.x, c.y, line_distance({m_tmp.data(), (int)m_tmp.size()}, target));
+    // A grow that left the particle as it was (the line out of reach: 97 % of them near
+    // 300 curved holes): this round found no crossing, and the next would scan the same
+    // particle for crossings only.
+    if (!crossing && c.x == c_before.x && c.y == c_before.y && cand.size == size_before) return Fit::ok;
     upper = cand.size;
   }
   return Fit::reject;  // still crossing after fit_max_lines re-fits

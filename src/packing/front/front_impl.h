@@ -91,7 +91,8 @@ class Front_packer : Placement_engine<K> {
     return found;
   }
   // ---- the boundary (fit_impl.h) -------------------------------------------------------
-  Fit fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound);  // Alg. 4
+  Fit fit_to_line(int d, int e, Candidate& cand, Vec2& c, int s, double lo_bound, double hi_bound,
+                  double& gap);  // Alg. 4
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted);  // Fig. 10, Eq. 17-18
   bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c);        // Fig. 4B
   bool can_reach_line(int d, int e, const Candidate& cand, int s, double hi);  // a bound for Alg. 4's growing
