@@ -451,7 +451,8 @@ int cmd_pack(int argc, char** argv) {
                       {"container_area", container}, {"candidates_validated", st.attempts},
                       {"sources_visited", st.sources_visited}, {"pairs_evaluated", st.pairs_evaluated},
                       {"sources_retired", st.deactivated},
-                      {"room_tests", st.room_sweeps}, {"room_reused", st.room_reuses}};
+                      {"room_tests", st.room_sweeps}, {"room_reused", st.room_reuses},
+                      {"key_tiers", st.key_tiers}};
   }
   r["largest_empty_disc"] = nlohmann::ordered_json::parse(vr.led_json());
   // Room left: an empty disc at least the smallest circumradius (a particle of the

@@ -125,6 +125,20 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneInLayersWithSmallerPolygonsLate
   }
 }
 
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneWithAWideSizeRange) {
+  // Sizes 2-6: a polygon whose inradius is 1.5^k times the smallest to come walks tier
+  // k's keys, room floors that ask for that much clearance (heuristic_impl.h).
+  const Scene s = parse_scene("{" + kBox + R"j(, "particles": {"shapes": [{"type": "regular", "vertices": 5, "jitter": 5,
+      "fraction": 0.5}, {"type": "regular", "vertices": 7, "jitter": 5, "fraction": 0.5}],
+      "size": {"distribution": "uniform", "min": 2, "max": 6}, "rotation": {"fixed": 0}},
+      "method": "gravity", "gravity": [0.3, -1], "seed": 5})j", "t", "");
+  const Packing pk = pack(s.domain, s.params);
+  ASSERT_GT(pk.particles.count(), 20u);
+  EXPECT_GE(pk.stats.key_tiers, 3) << "the large polygons should walk tiers of their own";
+  check_against_oracle(s, pk);
+  EXPECT_TRUE(certified(s, pk));
+}
+
 // The incremental spaces, replayed over a packing's particles and sources, have the
 // cycles of the spaces rebuilt from scratch (areas to 1e-9 of the domain's).
 TEST(Spaces, IncrementalCyclesAreTheSpacesRebuiltFromScratch) {

@@ -118,6 +118,7 @@ struct Pack_stats {
   long pairs_evaluated = 0;     ///< heuristics: source pairs whose loci were intersected
   long deactivated = 0;         ///< heuristics: sources retired (no room near them)
   long sources_visited = 0;     ///< heuristics: sources whose pairs were evaluated
+  long key_tiers = 0;           ///< gravity: tiers of source keys, by the clearance their room floors ask for
   double time_s = 0;
 };
 

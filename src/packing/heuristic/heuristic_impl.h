@@ -25,6 +25,14 @@
 //    the source is reached and a particle was placed near it since;
 //  - a source with no such point at all is retired (sound: no polygon still to come can
 //    touch it without overlapping);
+//  - gravity keeps these keys in tiers where the list's inradii span 3x or more (below,
+//    tier_span): tier k's floors ask for clearance 1.5^k times the
+//    smallest inradius to come, and a polygon whose own inradius (about its centroid)
+//    is at least that walks tier k's queue (its centroid needs that much clearance). With
+//    a wide size range a large polygon then skips the low sources where only small ones
+//    fit (sizes 0.6-2.5 in a circle: 506 sources visited per polygon in one tier). A
+//    source retired in tier k is retired in the tiers above it; retired in tier 0, it is
+//    no source at all. Tier k > 0 starts from tier 0's keys, all to be refreshed;
 //  - sources are reached in key order; their pairs' touching points go to a heap by
 //    height, and a point is validated only once every source not yet reached has a
 //    key above it: the first valid point is the lowest, and the search stops when the
@@ -76,14 +84,30 @@ class Heuristic_packer : Placement_engine<K> {
   struct Chunk {
     int seg;
     Vec2 a, b;
-    double key;
     bool active = true;
-    char dirty = 1;  // a particle was placed near it since its last room test
-    Room_memo memo;
   };
+  // One tier of keys (see the file comment): per particle and per wall chunk, the key,
+  // whether a particle was placed near it since its last room test, and that test.
+  struct Tier {
+    double factor = 1;  // of the smallest inradius to come: the clearance its floors ask for
+    std::vector<double> pkey, ckey;
+    std::vector<char> pdirty, cdirty;
+    std::vector<Room_memo> pmemo, cmemo;
+    std::set<std::pair<double, int>> queue;  // its active sources by (key, id)
+  };
+  static constexpr int max_tiers = 8;
+  // Tier k asks for 1.5^k: sizes 0.6-2.5 (h13 of my random scenes) took 3.3 s with 2^k,
+  // 2.9 with 1.5^k, 3.2 with 1.25^k (more tiers, more floors to refresh), 7.5 with one tier.
+  static double tier_factor(int k) { return std::pow(1.5, k); }
+  // Tiers only where the list's inradii span 3x or more: each tier refreshes floors of
+  // its own, and where they span 2x (Torres's 5vds, R 10 and 20: 2 064 pentagons in a
+  // 1200 box) the visits they save (134 323 -> 89 590) cost more room tests (9 707 ->
+  // 17 371; 0.63 -> 0.75 s).
+  static constexpr double tier_span = 3;
   double height(Vec2 p) const { return -dot(p, m_p.gravity); }
   double across(Vec2 p) const { return dot(p, Vec2{-m_p.gravity.y, m_p.gravity.x}); }
-  double& key_of(int sid) { return sid >= 0 ? m_pkey[sid] : m_chunks[-1 - sid].key; }
+  Tier& tier() { return m_tiers[m_tier]; }
+  double& key_of(int sid) { return sid >= 0 ? tier().pkey[sid] : tier().ckey[-1 - sid]; }
 
   // One list entry: the polygon and what the search needs of it.
   struct Polygon_entry {
@@ -130,6 +154,8 @@ class Heuristic_packer : Placement_engine<K> {
   /// Refreshes source sid's key from the clearance (see the file comment); +inf: retire.
   double room_floor(int sid);
   void add_source(int sid);
+  /// The tier a polygon of inradius `inr` walks (gravity; density: 0), created on first use.
+  int tier_for(double inr);
   void mark_dirty_near(Vec2 c, double r);
   // Density: the spaces element and edge (a ring's wall) of source el.
   std::pair<int, int> space_of(int el) const {
@@ -141,10 +167,10 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<Chunk> m_chunks;
   std::vector<int> m_seg_active;  // per segment: active chunks
   std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
-  std::vector<double> m_pkey;
-  std::vector<char> m_pactive, m_pdirty;
-  std::vector<Room_memo> m_pmemo;
-  std::set<std::pair<double, int>> m_queue;  // active sources by (key, id)
+  std::vector<char> m_pactive;
+  std::vector<Tier> m_tiers;
+  int m_tier = 0;  // the current polygon's
+  bool m_tiered = false;  // the list's inradii span tier_span or more (gravity)
   // Per polygon: loci cache (stamp per element), visited sources, evaluated pairs.
   unsigned m_stamp = 0;
   std::vector<unsigned> m_locus_stamp_p, m_locus_stamp_w;
@@ -208,7 +234,7 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   // edges wholly outside that band (with a tie band's margin) are not intersected.
   Height_band band{-1.0 * m_p.gravity};
   for (int el : {el_a, el_b})
-    if (el >= 0) band.lo = std::max(band.lo, m_pkey[el] - m_tie);
+    if (el >= 0) band.lo = std::max(band.lo, tier().pkey[el] - m_tie);
   if (m_has_best) band.hi = m_best_h + 2 * m_tie;
   locus_intersections<K>(la, lb, m_points, &band);
   for (const P& pt : m_points) {
@@ -216,7 +242,7 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
     const double h = height(c);
     if (m_has_best && h > m_best_h + m_tie) continue;
     // Below a particle source's key: no polygon to come touches it validly there.
-    if ((el_a >= 0 && h < m_pkey[el_a]) || (el_b >= 0 && h < m_pkey[el_b])) continue;
+    if ((el_a >= 0 && h < tier().pkey[el_a]) || (el_b >= 0 && h < tier().pkey[el_b])) continue;
     // A centroid on or behind a wall it touches is outside (a valid one is an inradius in).
     if (behind(el_a, c) || behind(el_b, c)) continue;
     double score = 0;
@@ -273,7 +299,24 @@ double Heuristic_packer<K>::density_score(Poly_view v, int el_a, int el_b) {
 
 template <class K>
 void Heuristic_packer<K>::add_source(int sid) {
-  m_queue.insert({key_of(sid), sid});
+  tier().queue.insert({key_of(sid), sid});
+}
+
+template <class K>
+int Heuristic_packer<K>::tier_for(double inr) {
+  if (!m_tiered) return 0;
+  int k = 0;
+  while (k + 1 < max_tiers && m_inradius_min * tier_factor(k + 1) <= inr) ++k;
+  while (static_cast<int>(m_tiers.size()) <= k) {
+    Tier t = m_tiers[0];  // its keys are lower bounds here too; each is refreshed on first use
+    t.factor = tier_factor(static_cast<int>(m_tiers.size()));
+    std::fill(t.pdirty.begin(), t.pdirty.end(), 1);
+    std::fill(t.cdirty.begin(), t.cdirty.end(), 1);
+    std::fill(t.pmemo.begin(), t.pmemo.end(), Room_memo{});
+    std::fill(t.cmemo.begin(), t.cmemo.end(), Room_memo{});
+    m_tiers.push_back(std::move(t));
+  }
+  return k;
 }
 
 template <class K>
@@ -281,7 +324,8 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
   const auto& ps = m_out.particles;
   const double reach = r + 2 * m_reach;
   m_grid.query(c, reach + m_rmax, [&](int j) {
-    if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j]) m_pdirty[j] = 1;
+    if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j])
+      for (Tier& t : m_tiers) t.pdirty[j] = 1;
   });
   // Chunks: those of the segments near the new particle, within reach along them.
   near_segments(c, reach, m_near);
@@ -292,7 +336,8 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
     // Clamped in double first: a short segment far from c gives ratios beyond int.
     const int lo = static_cast<int>(std::clamp(std::floor((u - w) / len * n), 0.0, n - 1.0));
     const int hi = static_cast<int>(std::clamp(std::ceil((u + w) / len * n), 0.0, n - 1.0));
-    for (int k = lo; k <= hi; ++k) m_chunks[k0 + k].dirty = 1;
+    for (int k = lo; k <= hi; ++k)
+      for (Tier& t : m_tiers) t.cdirty[k0 + k] = 1;
   }
 }
 
@@ -320,8 +365,8 @@ double Heuristic_packer<K>::room_floor(int sid) {
   bounding_box(near.poly, lo, hi);
   // The threshold a little below the smallest inradius, so that the rounding of g
   // never prunes a valid centroid; the floor a tie band lower for the same reason.
-  const double threshold = m_inradius_min * (1 - 1e-9);
-  Room_memo& memo = sid >= 0 ? m_pmemo[sid] : m_chunks[-1 - sid].memo;
+  const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);
+  Room_memo& memo = sid >= 0 ? tier().pmemo[sid] : tier().cmemo[-1 - sid];
   const bool same_search = memo.threshold == threshold && memo.reach == m_reach;
   if (same_search && memo.cell.holds(*m_field, threshold)) {
     ++m_out.stats.room_reuses;
@@ -349,7 +394,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   const auto& ps = m_out.particles;
   std::vector<std::pair<int, double>> rekey;  // (source, old key): re-queued after the walk
   long visits = 0;
-  for (auto it = m_queue.begin(); it != m_queue.end(); ++it) {
+  for (auto it = tier().queue.begin(); it != tier().queue.end(); ++it) {
     // --time-limit inside a polygon too: with many wall chunks (a long thin domain) one
     // polygon's walk may take long. The polygon is then neither placed nor discarded.
     if ((++visits & 255) == 0 && out_of_time(m_t0)) {
@@ -359,7 +404,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     const int sid = it->second;
     double key = it->first;
     if (m_has_best && key > m_best_h + m_tie) break;
-    char& dirty = sid >= 0 ? m_pdirty[sid] : m_chunks[-1 - sid].dirty;
+    char& dirty = sid >= 0 ? tier().pdirty[sid] : tier().cdirty[-1 - sid];
     if (dirty) {
       dirty = 0;
       const double f = room_floor(sid);
@@ -414,9 +459,15 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   }
   if (!m_out.stats.time_limited) settle(HUGE_VAL, q);
   for (const auto& [sid, old] : rekey) {
-    m_queue.erase({old, sid});
-    if (key_of(sid) == HUGE_VAL) {  // no room near it: retired
-      ++m_out.stats.deactivated;
+    tier().queue.erase({old, sid});
+    if (key_of(sid) == HUGE_VAL) {  // no room near it: retired here and in the tiers above
+      for (std::size_t k = m_tier + 1; k < m_tiers.size(); ++k) {
+        double& key = sid >= 0 ? m_tiers[k].pkey[sid] : m_tiers[k].ckey[-1 - sid];
+        m_tiers[k].queue.erase({key, sid});
+        key = HUGE_VAL;
+      }
+      if (m_tier > 0) continue;
+      ++m_out.stats.deactivated;  // in tier 0: no source at all
       if (sid >= 0) m_pactive[sid] = 0;
       else {
         m_chunks[-1 - sid].active = false;
@@ -443,13 +494,15 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   const int id = static_cast<int>(ps.count()) - 1;
   double lowest = HUGE_VAL;
   for (const Vec2& v : m_tmp) lowest = std::min(lowest, height(v));
-  m_pkey.push_back(lowest - m_reach - m_tie);
   m_pactive.push_back(1);
-  m_pdirty.push_back(1);
   m_visited.push_back(0);
-  m_pmemo.emplace_back();
+  for (Tier& t : m_tiers) {
+    t.pkey.push_back(lowest - m_reach - m_tie);
+    t.pdirty.push_back(1);
+    t.pmemo.emplace_back();
+  }
   mark_dirty_near(m_best_c, q.cand.radius);
-  add_source(id);
+  for (Tier& t : m_tiers) t.queue.insert({t.pkey.back(), id});
   return true;
 }
 
@@ -469,6 +522,8 @@ Packing Heuristic_packer<K>::run() {
   double rmax = 0;
   for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
   m_seg_active.assign(m_segs.size(), 0);
+  m_tiers.assign(1, Tier{});
+  m_tier = 0;
   for (std::size_t s = 0; s < m_segs.size(); ++s) {
     m_seg_chunk.push_back(static_cast<int>(m_chunks.size()));
     const Vec2 a = m_segs[s].a, b = m_segs[s].b;
@@ -477,7 +532,10 @@ Packing Heuristic_packer<K>::run() {
       const Vec2 p = a + (static_cast<double>(k) / n) * (b - a), r = a + (static_cast<double>(k + 1) / n) * (b - a);
       // The rounded chunk ends are off the line by ulps: the key is lowered by a margin.
       const double key = std::min(height(p), height(r)) - rmax - m_tie;
-      m_chunks.push_back({static_cast<int>(s), p, r, key, true, 1, {}});
+      m_chunks.push_back({static_cast<int>(s), p, r, true});
+      tier().ckey.push_back(key);
+      tier().cdirty.push_back(1);
+      tier().cmemo.emplace_back();
       ++m_seg_active[s];
     }
   }
@@ -522,6 +580,10 @@ Packing Heuristic_packer<K>::run() {
         ++length[li];
       }
     }
+    if (!inr_suffix.empty()) {
+      const auto [lo_inr, hi_inr] = std::minmax_element(inr_suffix.begin(), inr_suffix.end());
+      m_tiered = !m_density && *hi_inr >= tier_span * *lo_inr;
+    }
     for (std::size_t i = inr_suffix.size(); i-- > 1;) {
       inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
       area_suffix[i - 1] = std::min(area_suffix[i - 1], area_suffix[i]);
@@ -551,12 +613,15 @@ Packing Heuristic_packer<K>::run() {
       m_inradius_min = std::nextafter(inr_suffix[next], 0.0f);
       m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
+      // Its own inradius, less far more than a rounding repair's shrinking (< 4e-9).
+      m_tier = tier_for(inradius_about_origin(q.cand.view()) * (1 - 1e-8));
       if (!place_one(q)) {
         if (m_out.stats.time_limited) break;
         ++m_out.stats.discarded;
       }
     }
   }
+  m_out.stats.key_tiers = static_cast<long>(m_tiers.size());
   m_out.stats.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
   return std::move(m_out);
 }
