@@ -190,7 +190,8 @@ double Clearance_field::eval(Vec2 q, double stop_below, int& nearest, double cap
   }
   // Outside every particle: the nearest particle or boundary, searched in growing boxes
   // (a few), then by the R-tree.
-  const double lim0 = m_rmax > 0 ? 2 * m_rmax : m_loc.grid().index().side() / 2;
+  // Callers that only compare g with cap need no box wider than cap to tell g >= cap.
+  const double lim0 = std::min(m_rmax > 0 ? 2 * m_rmax : m_loc.grid().index().side() / 2, cap > 0 ? cap : HUGE_VAL);
   double lim = lim0;
   for (;;) {
     // Far from every particle (a sparse packing) a box would scan mostly empty cells:
@@ -409,7 +410,8 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
         if (dc + hd > lim && signed_polygon_distance(p, near->poly) - hd > lim) continue;
       }
       int jj = cell.j;
-      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold);
+      // Capped at the threshold: a cell whose centre clears it is kept whatever g is there.
+      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold, threshold);
       q.push({p, h, g, b, jj});
       ++evals;
     }
