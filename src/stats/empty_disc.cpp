@@ -368,7 +368,9 @@ bool Room_witness::holds(const Clearance_field& f, double threshold) const {
   if (half < 0) return false;
   double g;
   int j = -1;
-  return !(f.cell_bound(centre, half, threshold - half * std::sqrt(2.0) * (1 + 1e-15), g, j, threshold) < threshold);
+  // Capped at the threshold as in lowest_room: only "below it?" is asked.
+  return !(f.cell_bound(centre, half, threshold - half * std::sqrt(2.0) * (1 + 1e-15), g, j, threshold, threshold) <
+           threshold);
 }
 
 double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,

@@ -94,6 +94,10 @@ class Heuristic_packer : Placement_engine<K> {
     std::vector<char> pdirty, cdirty;
     std::vector<Room_memo> pmemo, cmemo;
     std::set<std::pair<double, int>> queue;  // its active sources by (key, id)
+    // Of source sid (a particle >= 0, or wall chunk -1 - sid).
+    double& key(int sid) { return sid >= 0 ? pkey[sid] : ckey[-1 - sid]; }
+    char& dirty(int sid) { return sid >= 0 ? pdirty[sid] : cdirty[-1 - sid]; }
+    Room_memo& memo(int sid) { return sid >= 0 ? pmemo[sid] : cmemo[-1 - sid]; }
   };
   static constexpr int max_tiers = 8;
   // Tier k asks for 1.5^k: sizes 0.6-2.5 (h13 of my random scenes) took 3.3 s with 2^k,
@@ -107,7 +111,7 @@ class Heuristic_packer : Placement_engine<K> {
   double height(Vec2 p) const { return -dot(p, m_p.gravity); }
   double across(Vec2 p) const { return dot(p, Vec2{-m_p.gravity.y, m_p.gravity.x}); }
   Tier& tier() { return m_tiers[m_tier]; }
-  double& key_of(int sid) { return sid >= 0 ? tier().pkey[sid] : tier().ckey[-1 - sid]; }
+  double& key_of(int sid) { return tier().key(sid); }
 
   // One list entry: the polygon and what the search needs of it.
   struct Polygon_entry {
@@ -366,7 +370,7 @@ double Heuristic_packer<K>::room_floor(int sid) {
   // The threshold a little below the smallest inradius, so that the rounding of g
   // never prunes a valid centroid; the floor a tie band lower for the same reason.
   const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);
-  Room_memo& memo = sid >= 0 ? tier().pmemo[sid] : tier().cmemo[-1 - sid];
+  Room_memo& memo = tier().memo(sid);
   const bool same_search = memo.threshold == threshold && memo.reach == m_reach;
   if (same_search && memo.cell.holds(*m_field, threshold)) {
     ++m_out.stats.room_reuses;
@@ -404,7 +408,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     const int sid = it->second;
     double key = it->first;
     if (m_has_best && key > m_best_h + m_tie) break;
-    char& dirty = sid >= 0 ? tier().pdirty[sid] : tier().cdirty[-1 - sid];
+    char& dirty = tier().dirty(sid);
     if (dirty) {
       dirty = 0;
       const double f = room_floor(sid);
@@ -462,7 +466,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     tier().queue.erase({old, sid});
     if (key_of(sid) == HUGE_VAL) {  // no room near it: retired here and in the tiers above
       for (std::size_t k = m_tier + 1; k < m_tiers.size(); ++k) {
-        double& key = sid >= 0 ? m_tiers[k].pkey[sid] : m_tiers[k].ckey[-1 - sid];
+        double& key = m_tiers[k].key(sid);
         m_tiers[k].queue.erase({key, sid});
         key = HUGE_VAL;
       }
