@@ -51,13 +51,20 @@ int Domain_locator::crossings(Vec2 u, Vec2 v, const int* cells, int ncells, bool
   if (ncells > 1) ++m_stamp;
   int n = 0;
   const P pu = pt(u), pv = pt(v);
+  const Vec2 lo{std::min(u.x, v.x), std::min(u.y, v.y)}, hi{std::max(u.x, v.x), std::max(u.y, v.y)};
   for (int c = 0; c < ncells; ++c)
     for (const int* it = m_grid.cell_begin(cells[c]); it != m_grid.cell_end(cells[c]); ++it) {
       if (ncells > 1) {
         if (m_seen[*it] == m_stamp) continue;
         m_seen[*it] = m_stamp;
       }
-      const P a = pt(m_segs[*it].a), b = pt(m_segs[*it].b);
+      const Vec2 sa = m_segs[*it].a, sb = m_segs[*it].b;
+      // Disjoint bounding boxes: the closed segments cannot meet (exact; most of a
+      // cell's segments are rejected here, before four orientation tests).
+      if (std::max(sa.x, sb.x) < lo.x || std::min(sa.x, sb.x) > hi.x || std::max(sa.y, sb.y) < lo.y ||
+          std::min(sa.y, sb.y) > hi.y)
+        continue;
+      const P a = pt(sa), b = pt(sb);
       const auto o1 = CGAL::orientation(a, b, pu), o2 = CGAL::orientation(a, b, pv);
       const auto o3 = CGAL::orientation(pu, pv, a), o4 = CGAL::orientation(pu, pv, b);
       if (o1 != CGAL::COLLINEAR && o2 != CGAL::COLLINEAR && o3 != CGAL::COLLINEAR && o4 != CGAL::COLLINEAR) {
@@ -78,9 +85,14 @@ int Domain_locator::side(Vec2 p) const {
   const int ix = ci.cx(p.x), iy = ci.cy(p.y), k = ci.cell(ix, iy);
   const int s = m_centre[static_cast<std::size_t>(k)];
   if (s == 0) return domain_side(m_dom, p);
+  if (m_grid.cell_begin(k) == m_grid.cell_end(k)) return s;  // no segment: the centre's side
   const P pp = pt(p);
   for (const int* it = m_grid.cell_begin(k); it != m_grid.cell_end(k); ++it) {
-    const P a = pt(m_segs[*it].a), b = pt(m_segs[*it].b);
+    const Vec2 sa = m_segs[*it].a, sb = m_segs[*it].b;
+    if (p.x < std::min(sa.x, sb.x) || p.x > std::max(sa.x, sb.x) || p.y < std::min(sa.y, sb.y) ||
+        p.y > std::max(sa.y, sb.y))
+      continue;  // outside the segment's box: not on it (exact)
+    const P a = pt(sa), b = pt(sb);
     if (CGAL::orientation(a, b, pp) == CGAL::COLLINEAR && CGAL::collinear_are_ordered_along_line(a, pp, b)) return 0;
   }
   bool degenerate = false;
