@@ -11,8 +11,6 @@
 
 namespace afpack {
 
-namespace {
-
 // Signed distance from q to the convex CCW polygon p: minus the distance to its
 // boundary inside (the nearest edge line), the distance to it outside. 1-Lipschitz, so
 // cells deep inside a particle are pruned by it as well as empty ones are found.
@@ -38,6 +36,8 @@ double signed_polygon_distance(Vec2 q, Poly_view p) {
   return -std::sqrt(depth2);
 }
 
+namespace {
+
 // q in the closed convex CCW polygon p (the sign of signed_polygon_distance, without
 // its divisions).
 bool in_convex(Vec2 q, Poly_view p) {
@@ -53,6 +53,8 @@ struct Cell {
   double ub;    // upper bound of g over the cell
   int j;        // the particle nearest its centre (-1: none or the boundary), a hint for its children
   int block = -1;  // find_room: the block (room_blocks) it lies in, -1 when searched from the root
+  bool pending = false;  // lowest_room: g and ub not evaluated yet (j: the parent's hint)
+  double key = 0;        // lowest_room: its lowest corner along gravity (the heap's order)
   double upper() const { return ub; }
   bool operator<(const Cell& o) const {  // max-heap on the upper bound, then position
     if (upper() != o.upper()) return upper() < o.upper();
@@ -377,23 +379,56 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
                    long* evaluations, Room_witness* witness, double known_floor, const Room_near* near) {
   const double spread = std::fabs(down.x) + std::fabs(down.y);
   auto low = [&](const Cell& c) { return -dot(c.c, down) - c.half * spread; };
-  auto later = [&](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
-    const double la = low(a), lb = low(b);
-    if (la != lb) return la > lb;
+  auto later = [](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
+    if (a.key != b.key) return a.key > b.key;
     return a.c.x != b.c.x ? a.c.x > b.c.x : a.c.y > b.c.y;
   };
-  std::priority_queue<Cell, std::vector<Cell>, decltype(later)> q(later);
+  // A heap over a reused vector: one search per source visit, no allocation each.
+  struct Heap {
+    std::vector<Cell>& v;
+    decltype(later) cmp;
+    bool empty() const { return v.empty(); }
+    const Cell& top() const { return v.front(); }
+    void push(const Cell& c) {
+      v.push_back(c);
+      std::push_heap(v.begin(), v.end(), cmp);
+    }
+    void pop() {
+      std::pop_heap(v.begin(), v.end(), cmp);
+      v.pop_back();
+    }
+  };
+  thread_local std::vector<Cell> storage;
+  storage.clear();
+  Heap q{storage, later};
   const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
   double g;
   int j = -1;
   const Vec2 c = 0.5 * (lo + hi);
   const double ub = f.cell_bound(c, half, -HUGE_VAL, g, j);
-  q.push({c, half, g, ub, j});
+  Cell root{c, half, g, ub, j};
+  root.key = low(root);
+  q.push(root);
   long evals = 1;
   double result = HUGE_VAL;
-  while (!q.empty()) {
-    const Cell cell = q.top();
-    q.pop();
+  // The heap's order is geometric (the lowest corner), so a cell is evaluated only when
+  // it is popped: the cells left in the heap when the lowest room is found (most of the
+  // children pushed) are never evaluated. The cells popped, their bounds and the result
+  // are those of evaluating every child when pushed.
+  Cell cell;
+  bool have = false;  // `cell` is the next to process, taken without a push and a pop
+  while (have || !q.empty()) {
+    if (!have) {
+      cell = q.top();
+      q.pop();
+    }
+    have = false;
+    if (cell.pending) {
+      // Capped at the threshold: a cell whose centre clears it is kept whatever g is there.
+      cell.ub = f.cell_bound(cell.c, cell.half, threshold - cell.half * std::sqrt(2.0) * (1 + 1e-15), cell.g, cell.j,
+                             threshold, threshold);
+      ++evals;
+    }
     if (cell.upper() < threshold) continue;
     if (cell.half <= resolution) {
       result = low(cell);
@@ -401,6 +436,8 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
       break;
     }
     const double h = 0.5 * cell.half;
+    Cell kids[4];
+    int nk = 0;
     for (int k = 0; k < 4; ++k) {
       const Vec2 p = child_centre(cell.c, cell.half, k);
       if (-dot(p, down) + h * spread < known_floor) continue;  // wholly below: pruned before
@@ -411,11 +448,25 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
         if (dc - near->radius - hd > lim) continue;
         if (dc + hd > lim && signed_polygon_distance(p, near->poly) - hd > lim) continue;
       }
-      int jj = cell.j;
-      // Capped at the threshold: a cell whose centre clears it is kept whatever g is there.
-      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold, threshold);
-      q.push({p, h, g, b, jj});
-      ++evals;
+      kids[nk] = Cell{p, h, NAN, NAN, cell.j};  // the parent's nearest particle: the child's hint
+      kids[nk].pending = true;
+      kids[nk].key = low(kids[nk]);
+      ++nk;
+    }
+    // The first child in the heap's order goes next if it precedes the heap's top (the
+    // pop would return it); the others are pushed.
+    int first = -1;
+    for (int k = 0; k < nk; ++k)
+      if (first < 0 || later(kids[first], kids[k])) first = k;
+    for (int k = 0; k < nk; ++k)
+      if (k != first) q.push(kids[k]);
+    if (first >= 0) {
+      if (q.empty() || later(q.top(), kids[first])) {
+        cell = kids[first];
+        have = true;
+      } else {
+        q.push(kids[first]);
+      }
     }
   }
   if (evaluations) *evaluations += evals;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <queue>
 #include <string>
 #include <thread>
 
@@ -205,6 +206,106 @@ TEST(RoomSearch, LowestRoomFromTheLastFloorIsTheSameSearch) {
   EXPECT_LT(with, without);  // the skip did skip
   std::printf("room floors: %ld evaluations from the last floor, %ld from none (%ld searches)\n", with, without,
               compared);
+}
+
+// lowest_room evaluates a cell only when it is popped (the heap's order is geometric),
+// and goes straight to a child that the next pop would return. The claim: the same
+// floor and witness cell as evaluating every child when it is pushed, with fewer
+// evaluations. Oracle: that eager best-first search, written out here on the field's
+// cell_bound (children at +-half/2, bounds capped at the threshold, the parent's nearest
+// particle as the hint), over boxes around every 5th particle of a gravity packing,
+// searched with all particles and with half of them, unrestricted and within reach.
+namespace {
+double eager_lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
+                         const Room_near* near, Room_witness& w, long& evals) {
+  struct C {
+    Vec2 c;
+    double half, ub;
+    int j;
+  };
+  const double spread = std::fabs(down.x) + std::fabs(down.y);
+  auto low = [&](const C& c) { return -dot(c.c, down) - c.half * spread; };
+  auto later = [&](const C& a, const C& b) {
+    if (low(a) != low(b)) return low(a) > low(b);
+    return a.c.x != b.c.x ? a.c.x > b.c.x : a.c.y > b.c.y;
+  };
+  std::priority_queue<C, std::vector<C>, decltype(later)> q(later);
+  double g;
+  int j = -1;
+  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
+  const Vec2 c = 0.5 * (lo + hi);
+  q.push({c, half, f.cell_bound(c, half, -HUGE_VAL, g, j), j});
+  evals = 1;
+  while (!q.empty()) {
+    const C cell = q.top();
+    q.pop();
+    if (cell.ub < threshold) continue;
+    if (cell.half <= resolution) {
+      w = {cell.c, cell.half};
+      return low(cell);
+    }
+    const double h = 0.5 * cell.half;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 p{cell.c.x + (k & 1 ? h : -h), cell.c.y + (k & 2 ? h : -h)};
+      if (near) {
+        const double dc = norm(p - near->centre), hd = h * std::sqrt(2.0), lim = near->reach * (1 + 1e-12);
+        if (dc - near->radius - hd > lim) continue;
+        if (dc + hd > lim && signed_polygon_distance(p, near->poly) - hd > lim) continue;
+      }
+      int jj = cell.j;
+      const double b = f.cell_bound(p, h, threshold - h * std::sqrt(2.0) * (1 + 1e-15), g, jj, threshold, threshold);
+      ++evals;
+      q.push({p, h, b, jj});
+    }
+  }
+  return HUGE_VAL;
+}
+}  // namespace
+
+TEST(RoomSearch, LowestRoomEvaluatesCellsWhenPoppedWithTheSameResult) {
+  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
+  const Packing pk = pack(s.domain, s.params);
+  const Particle_set& ps = pk.particles;
+  const std::size_t n = ps.count();
+  ASSERT_GT(n, 60u);
+  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
+  const Domain_locator loc(s.domain, 2 * R);
+  long lazy = 0, eager = 0, compared = 0, found = 0;
+  for (std::size_t m : {n / 2, n}) {
+    Clearance_field f(loc, 2 * R);
+    f.update(prefix(ps, m));
+    for (std::size_t i = 0; i < n; i += 5) {
+      Vec2 lo = ps.poly(i)[0], hi = lo;
+      for (int k = 1; k < ps.poly(i).n; ++k) {
+        const Vec2 v = ps.poly(i)[k];
+        lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)}, hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
+      }
+      lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+      Room_near near;
+      near.reach = R, near.poly = ps.poly(i), near.centre = ps.center[i], near.radius = ps.radius[i];
+      const Room_near* restrictions[2] = {nullptr, &near};
+      for (const Room_near* np : restrictions) {
+        Room_witness w0, w1;
+        long e0 = 0, e1 = 0;
+        const double ref = eager_lowest_room(f, threshold, lo, hi, s.params.gravity, resolution, np, w0, e0);
+        const double got = lowest_room(f, threshold, lo, hi, s.params.gravity, resolution, &e1, &w1, -HUGE_VAL, np);
+        EXPECT_EQ(got, ref) << "particle " << i << ", " << m << " particles";
+        if (ref < HUGE_VAL) {
+          ++found;
+          EXPECT_EQ(w0.centre.x, w1.centre.x);
+          EXPECT_EQ(w0.centre.y, w1.centre.y);
+          EXPECT_EQ(w0.half, w1.half);
+        }
+        EXPECT_LE(e1, e0);
+        lazy += e1, eager += e0, ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 40);
+  EXPECT_GT(found, compared / 4);
+  EXPECT_LT(lazy, eager);
+  std::printf("room floors: %ld evaluations when popped, %ld when pushed (%ld searches, %ld with room)\n", lazy, eager,
+              compared, found);
 }
 
 // lowest_room restricted to the points within reach of a source (Room_near: the gravity

@@ -32,6 +32,10 @@ struct Obstacles {
 };
 
 /// The clearance g over a growing set of particles (a grid of their centres).
+/// Signed distance from q to the convex CCW polygon p: the distance to it outside, minus
+/// the distance to its boundary inside (1-Lipschitz).
+double signed_polygon_distance(Vec2 q, Poly_view p);
+
 class Clearance_field {
  public:
   /// cell: grid side, about twice the largest particle radius.
