@@ -1,5 +1,5 @@
 // Issue 8's last target, run by hand, never by ctest:
-//   build/tools/bench_holes [pairs=15] [holes=data/bench_holes300.json] [box=data/bench_box200.json]
+//   build/tools/bench_holes [--room-at-end] [pairs=15] [holes=data/bench_holes300.json] [box=data/bench_box200.json]
 // The cost per particle of packing a domain with many fine curved holes against a plain
 // box of the same size (target: within 2x). Both scenes are packed in this process, in
 // alternating pairs (the machine's drift hits both alike), with the scenes' own method
@@ -7,10 +7,13 @@
 // (Packing::stats.time_s, as report.json's time_s), then the best and median of each
 // scene, the ratio of the medians, and the median of the pairwise ratios; and the exact
 // verification of each scene's packing (the fast kernel leaves rounding overlaps of
-// about 1e-12, see the accuracy table in the README).
+// about 1e-12, see the accuracy table in the README). --room-at-end: the completeness
+// pass's room search all at the end instead of behind the front on the idle core
+// (Pack_params::room_behind; the same packings), to see what it costs the packer.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -31,11 +34,18 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int pairs = argc > 1 ? std::max(1, std::atoi(argv[1])) : 15;
-  const std::string holes_path = argc > 2 ? argv[2] : "data/bench_holes300.json";
-  const std::string box_path = argc > 3 ? argv[3] : "data/bench_box200.json";
+  bool room_at_end = false;
+  std::vector<std::string> args;
+  for (int i = 1; i < argc; ++i) {
+    if (!std::strcmp(argv[i], "--room-at-end")) room_at_end = true;
+    else args.push_back(argv[i]);
+  }
+  const int pairs = args.size() > 0 ? std::max(1, std::atoi(args[0].c_str())) : 15;
+  const std::string holes_path = args.size() > 1 ? args[1] : "data/bench_holes300.json";
+  const std::string box_path = args.size() > 2 ? args[2] : "data/bench_box200.json";
   try {
-    const Scene scenes[2] = {load_scene(holes_path), load_scene(box_path)};
+    Scene scenes[2] = {load_scene(holes_path), load_scene(box_path)};
+    for (Scene& sc : scenes) sc.params.room_behind = !room_at_end;
     std::vector<double> us[2], ratio;
     long particles[2] = {0, 0};
     Verify_report verified[2];

@@ -210,11 +210,11 @@ double principal_angle_deg(Poly_view p) {
   return ang >= 180 ? ang - 180 : ang;
 }
 
-double inradius_about_origin(Poly_view v) {
+double inradius_about(Poly_view v, Vec2 c) {
   double d = HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
     const Vec2 a = v[i], t = v[(i + 1) % v.n] - a;
-    d = std::min(d, cross(t, Vec2{0, 0} - a) / norm(t));
+    d = std::min(d, cross(t, c - a) / norm(t));
   }
   return d;
 }

@@ -62,7 +62,7 @@ double smallest_inradius(const Particle_params& p) {
     if (!(s.fraction > 0)) continue;
     const double smin = s.has_size ? s.size.min : p.size.min;
     if (s.random_min > 0 || s.jitter >= 0) continue;  // drawn anew each time: no fixed inradius
-    r = std::min(r, inradius_about_origin(s.ref.view()) * smin);
+    r = std::min(r, inradius_about(s.ref.view()) * smin);
   }
   return r;
 }

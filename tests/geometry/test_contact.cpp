@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <tuple>
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
 #include "../../src/packing/engine/filters.h"
 #include "afpack/core/rng.h"
@@ -179,4 +182,50 @@ TEST(Penetration, AtLeastAgreesWithTheFullSat) {
     }
   }
   EXPECT_GT(deep, 1000);
+}
+
+// inradius_about (core/shape.h) and the claim the packers' cheapest overlap test rests
+// on: discs about the two reference points of radii inradius_about that overlap by d
+// mean the polygons penetrate by at least d. The radius against CGAL's exact squared
+// distances to the edge lines (Epeck), the depth against the full SAT of
+// penetration_depth; random convex polygons of 3-40 vertices, reference points inside.
+TEST(Penetration, OverlappingInscribedDiscsBoundTheDepth) {
+  using E = CGAL::Epeck;
+  Rng rng(2026);
+  std::vector<Vec2> a, b;
+  long overlapping = 0;
+  for (int it = 0; it < 3000; ++it) {
+    const Shape sa = make_random_convex(3 + (int)rng.below(38), rng), sb = make_random_convex(3 + (int)rng.below(38), rng);
+    transform_shape(sa, 6.28 * rng.uniform01(), 1.0, 1.0, a);
+    transform_shape(sb, 6.28 * rng.uniform01(), 0.3 + rng.uniform01(), 0.3 + rng.uniform01(), b);
+    // A reference point anywhere inside: a random convex combination of three vertices.
+    auto inside = [&](const std::vector<Vec2>& v) {
+      double w[3] = {rng.uniform01() + 0.01, rng.uniform01() + 0.01, rng.uniform01() + 0.01};
+      const double s = w[0] + w[1] + w[2];
+      Vec2 c{0, 0};
+      for (int k = 0; k < 3; ++k) c = c + (w[k] / s) * v[rng.below(v.size())];
+      return c;
+    };
+    const Vec2 shift{1.6 * rng.uniform01() - 0.8, 1.6 * rng.uniform01() - 0.8};
+    for (Vec2& p : b) p = p + shift;
+    const Vec2 ca = inside(a), cb = inside(b);
+    const double ra = inradius_about(pv(a), ca), rb = inradius_about(pv(b), cb);
+    for (const auto& [v, c, r] : {std::tuple{&a, ca, ra}, std::tuple{&b, cb, rb}}) {
+      E::FT m = -1;
+      const E::Point_2 q(c.x, c.y);
+      for (std::size_t i = 0; i < v->size(); ++i) {
+        const Vec2 p0 = (*v)[i], p1 = (*v)[(i + 1) % v->size()];
+        const E::FT d2 = CGAL::squared_distance(q, E::Line_2(E::Point_2(p0.x, p0.y), E::Point_2(p1.x, p1.y)));
+        if (m < 0 || d2 < m) m = d2;
+      }
+      const double exact = std::sqrt(CGAL::to_double(m));
+      EXPECT_NEAR(r, exact, 1e-12 * (1 + exact)) << "iteration " << it;
+    }
+    const double d = ra + rb - norm(ca - cb);
+    if (!(d > 0)) continue;
+    ++overlapping;
+    EXPECT_GE(penetration_depth(pv(a), pv(b)), d * (1 - 1e-12)) << "iteration " << it;
+    EXPECT_TRUE(penetrates_at_least(pv(a), pv(b), 0.5 * d)) << "iteration " << it;
+  }
+  EXPECT_GT(overlapping, 300);
 }

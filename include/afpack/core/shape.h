@@ -45,10 +45,12 @@ void scale_rotate(const Shape& ref, double sin_alpha, double cos_alpha, double l
 double circumradius(Poly_view offsets);
 /// Signed area (positive for CCW).
 double polygon_area(Poly_view p);
-/// Distance from the origin to the nearest edge line of a convex CCW polygon (its
-/// inradius about the origin, when the origin is inside: shapes and offsets are about
-/// their reference point).
-double inradius_about_origin(Poly_view p);
+/// Signed distance from c to the nearest edge line of a convex CCW polygon: its inradius
+/// about c when c is inside (shapes and offsets are about their reference point, the
+/// origin). Two polygons whose discs of these radii overlap by d penetrate by at least d
+/// (the depth of convex sets is at least that of sets they contain): the packers'
+/// cheapest sufficient overlap test.
+double inradius_about(Poly_view p, Vec2 c = {0, 0});
 /// Area centroid.
 Vec2 polygon_centroid(Poly_view p);
 /// Direction of the major principal axis of the second moment of area, degrees in

@@ -12,9 +12,15 @@ template <class K>
 void Placement_engine<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e, std::vector<int>& out) {
   out.clear();
   const auto& ps = m_out.particles;
+  double rv = -1;  // v's inradius about c, when first needed
   m_grid.query(c, r + m_rmax, [&](int j) {
     const double rr = (r + ps.radius[j]) * (1 + tol::broad_margin);
-    if (norm2(ps.center[j] - c) > rr * rr) return;
+    const double dist2 = norm2(ps.center[j] - c);
+    if (dist2 > rr * rr) return;
+    if (discs_overlap(v, c, r, rv, j, dist2, 0)) {  // then so do they, whatever the test below says
+      if (!(fast && (j == d || j == e))) out.push_back(j);
+      return;
+    }
     const Poly_view w = ps.poly(j);
     if (fast) {
       if (j == d || j == e) return;
@@ -33,13 +39,22 @@ template <class K>
 bool Placement_engine<K>::blocked(Poly_view v, Vec2 c, double r, int d, int e) {
   const auto& ps = m_out.particles;
   bool hit = false;
+  const double t = tol::rounding_depth * r;
+  double rv = -1;  // v's inradius about c, when first needed
   m_grid.query(c, r + m_rmax, [&](int j) {
     if (hit || j == d || j == e) return;
     const double rr = (r + ps.radius[j]) * (1 + tol::broad_margin);
-    if (norm2(ps.center[j] - c) > rr * rr) return;
+    const double dist2 = norm2(ps.center[j] - c);
+    if (dist2 > rr * rr) return;
+    // Most blocked candidates end here (penetration at least 2t, so the test below would
+    // say so).
+    if (discs_overlap(v, c, r, rv, j, dist2, 2 * t)) {
+      hit = true;
+      return;
+    }
     const Poly_view w = ps.poly(j);
     if (separated_along(v, w, ps.center[j] - c) || separated_along(w, v, c - ps.center[j])) return;
-    hit = penetrates_at_least(v, w, tol::rounding_depth * r);
+    hit = penetrates_at_least(v, w, t);
   });
   return hit;
 }

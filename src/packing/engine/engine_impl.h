@@ -121,6 +121,17 @@ class Placement_engine {
   /// (penetration >= tol::rounding_depth * r): certify() would find it blocked. Stops at
   /// the first; a cheap pre-check for strategies that try many candidates.
   bool blocked(Poly_view v, Vec2 c, double r, int d, int e);
+  /// inradius_about(v, c), rounded down far more than its rounding (0 outside).
+  static double disc_radius(Poly_view v, Vec2 c) { return std::max(0.0, inradius_about(v, c)) * (1 - 1e-12); }
+  /// Do the inscribed discs of the candidate v (about c, circumradius r; rv its disc
+  /// radius, computed here when < 0) and particle j (its centre at squared distance
+  /// dist2) overlap by more than `depth`? Then v and j overlap by more (inradius_about).
+  /// A margin far above the rounding of the exact tests this one answers for.
+  bool discs_overlap(Poly_view v, Vec2 c, double r, double& rv, int j, double dist2, double depth) const {
+    if (rv < 0) rv = disc_radius(v, c);
+    const double deep = rv + m_inradius[j] - depth - 1e-12 * (r + std::fabs(c.x) + std::fabs(c.y));
+    return deep > 0 && dist2 < deep * deep;
+  }
 
   /// Adds the particle cand at c (its vertices in m_tmp) to the packing and the grid.
   void accept(const Candidate& cand, Vec2 c, bool fitted) {
@@ -128,6 +139,7 @@ class Placement_engine {
     m_out.particles.add({m_tmp.data(), (int)m_tmp.size()}, c, cand.size, cand.angle_deg, cand.shape, fitted,
                         cand.radius);
     m_grid.insert(id, c);
+    m_inradius.push_back(disc_radius({m_tmp.data(), (int)m_tmp.size()}, c));
     m_rmax = std::max(m_rmax, cand.radius);
     if (m_p.progress) {
       m_area_placed += polygon_area({m_tmp.data(), (int)m_tmp.size()});
@@ -147,6 +159,7 @@ class Placement_engine {
   std::vector<Element> m_pd, m_pe;
   std::vector<Vec2> m_tmp;
   std::vector<int> m_segs_near, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
+  std::vector<double> m_inradius;  // per particle: disc_radius about its reference point
   std::vector<int> m_tiny_walls;  // walls crossed by rounding only, to repair
   int m_last_outside = -1;        // the segment certify() last found crossed
   // Repair rounding crossings of walls other than d and e (a touch at two walls' common
@@ -203,6 +216,7 @@ std::size_t Placement_engine<K>::init_engine() {
   for (const auto& sh : m_p.particles.shapes) nv = std::max<std::size_t>(nv, sh.random_min > 0 ? sh.random_max : sh.ref.v.size());
   m_max_verts = nv;
   m_out.particles.reserve(np, np * nv);
+  m_inradius.reserve(np);
   return np;
 }
 

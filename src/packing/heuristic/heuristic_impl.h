@@ -578,7 +578,7 @@ Packing Heuristic_packer<K>::run() {
       while (area < target && static_cast<long>(inr_suffix.size()) < m_p.max_particles) {
         src.next(c);
         area += polygon_area(c.view());
-        inr_suffix.push_back(static_cast<float>(inradius_about_origin(c.view())));
+        inr_suffix.push_back(static_cast<float>(inradius_about(c.view())));
         area_suffix.push_back(static_cast<float>(polygon_area(c.view())));
         reach_suffix.push_back(static_cast<float>(c.radius));
         ++length[li];
@@ -618,7 +618,7 @@ Packing Heuristic_packer<K>::run() {
       m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
       // Its own inradius, less far more than a rounding repair's shrinking (< 4e-9).
-      m_tier = tier_for(inradius_about_origin(q.cand.view()) * (1 - 1e-8));
+      m_tier = tier_for(inradius_about(q.cand.view()) * (1 - 1e-8));
       if (!place_one(q)) {
         if (m_out.stats.time_limited) break;
         ++m_out.stats.discarded;
