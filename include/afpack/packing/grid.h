@@ -46,13 +46,13 @@ class Particle_grid {
   /// [c - r, c + r]; r must be >= (query radius + largest particle radius).
   template <class F>
   void query(Vec2 c, double r, F&& f) const {
-    const std::int64_t x0 = ix(c.x - r), x1 = ix(c.x + r), y0 = iy(c.y - r), y1 = iy(c.y + r);
     if (m_dense) {
-      for (std::int64_t y = y0; y <= y1; ++y)
-        for (std::int64_t x = x0; x <= x1; ++x)
-          for (int id = m_head[static_cast<std::size_t>(y * m_nx + x)]; id >= 0; id = m_next[id]) f(id);
+      dense_cells(c, r, [&](std::int64_t k) {
+        for (int id = m_head[static_cast<std::size_t>(k)]; id >= 0; id = m_next[id]) f(id);
+      });
       return;
     }
+    const std::int64_t x0 = ix(c.x - r), x1 = ix(c.x + r), y0 = iy(c.y - r), y1 = iy(c.y + r);
     // A box larger than the occupied cells: scan those instead of the box.
     if (static_cast<double>(x1 - x0 + 1) * static_cast<double>(y1 - y0 + 1) > static_cast<double>(m_used)) {
       for (std::size_t k = 0; k < m_keys.size(); ++k) {
@@ -71,6 +71,16 @@ class Particle_grid {
       }
   }
   bool dense() const { return m_dense; }
+  /// Dense grids: the cells query(c, r, ...) visits, in its order (f(cell index)); within
+  /// a cell query() reports the particles newest first.
+  template <class F>
+  void dense_cells(Vec2 c, double r, F&& f) const {
+    const std::int64_t x0 = ix(c.x - r), x1 = ix(c.x + r), y0 = iy(c.y - r), y1 = iy(c.y + r);
+    for (std::int64_t y = y0; y <= y1; ++y)
+      for (std::int64_t x = x0; x <= x1; ++x) f(y * m_nx + x);
+  }
+  /// Dense grids: the cell of point c.
+  std::int64_t dense_cell(Vec2 c) const { return iy(c.y) * m_nx + ix(c.x); }
   /// How many cells query(c, r) visits: the box's, or the occupied cells when hashed.
   double box_cells(Vec2 c, double r) const {
     const double box = static_cast<double>(ix(c.x + r) - ix(c.x - r) + 1) * static_cast<double>(iy(c.y + r) - iy(c.y - r) + 1);

@@ -48,14 +48,15 @@
 #include <deque>
 #include <queue>
 #include <set>
-#include <unordered_set>
 
 #include "../engine/engine_impl.h"
+#include "stamped_table.h"
 #include "afpack/geometry/locus.h"
 #include "afpack/packing/incremental_spaces.h"
 #include "afpack/stats/empty_disc.h"
 
 namespace afpack::detail {
+
 
 template <class K>
 class Heuristic_packer : Placement_engine<K> {
@@ -179,10 +180,16 @@ class Heuristic_packer : Placement_engine<K> {
   unsigned m_stamp = 0;
   std::vector<unsigned> m_locus_stamp_p, m_locus_stamp_w;
   std::vector<unsigned> m_visited;  // per particle: m_stamp once visited by this polygon's walk
+  // Gravity on a dense grid: the particles this walk has visited, by grid cell (per cell
+  // the head of a list, newest first as the grid reports them, +1: 0 is none), so that a
+  // visit finds its visited partners without walking every particle near it.
+  Stamped_table<int> m_visited_cells;
+  std::vector<std::pair<int, int>> m_vnodes;  // (particle, next in its cell's list + 1)
+  void mark_visited(int sid);
   std::vector<int> m_locus_slot_p, m_locus_slot_w;
   std::deque<std::vector<P>> m_pool;  // a deque: references stay valid as it grows
   std::size_t m_pool_used = 0;
-  std::unordered_set<std::uint64_t> m_pairs_done;
+  Stamped_table<char> m_pairs_done;
   std::vector<P> m_points;
   std::vector<int> m_near;
   // The best candidate of the current polygon.
@@ -230,7 +237,7 @@ template <class K>
 void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   const std::uint64_t ka = static_cast<std::uint32_t>(std::min(el_a, el_b)),
                       kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
-  if (!m_pairs_done.insert(ka << 32 | kb).second) return;
+  if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
   ++m_out.stats.pairs_evaluated;
   const auto& la = locus(el_a, q.cand);
   const auto& lb = locus(el_b, q.cand);
@@ -388,8 +395,23 @@ double Heuristic_packer<K>::room_floor(int sid) {
 }
 
 template <class K>
+void Heuristic_packer<K>::mark_visited(int sid) {
+  m_visited[sid] = m_stamp;
+  if (m_density || !m_grid.dense()) return;
+  int* head = m_visited_cells.insert(static_cast<std::uint64_t>(m_grid.dense_cell(m_out.particles.center[sid]))).first;
+  // Newest (largest id) first, as the grid's own list: after node `at` (1-based; 0: the
+  // head). The node is added before linking, so no reference into m_vnodes is held.
+  int at = 0;
+  for (int n = *head; n > 0 && m_vnodes[n - 1].first > sid; n = m_vnodes[n - 1].second) at = n;
+  m_vnodes.push_back({sid, at ? m_vnodes[at - 1].second : *head});
+  (at ? m_vnodes[at - 1].second : *head) = static_cast<int>(m_vnodes.size());
+}
+
+template <class K>
 bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   ++m_stamp;
+  m_visited_cells.clear();
+  m_vnodes.clear();
   m_pool_used = 0;
   m_pairs_done.clear();
   m_heap = {};
@@ -431,19 +453,27 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     ++m_out.stats.sources_visited;
 
     if (sid >= 0) {
-      m_visited[sid] = m_stamp;
+      mark_visited(sid);
       const Vec2 c = ps.center[sid];
       const double rq = ps.radius[sid] + D;
-      m_grid.query(c, rq + m_rmax, [&](int j) {
-        // Gravity: a pair of particles waits for the later of the two in key order: a
-        // valid point touching j lies at or above j's key, and the walk reaches j before
-        // it passes that key, or never needs it. Walls pair at once. Density visits every
-        // source and pairs at once: the order in which a point touching three elements is
-        // found decides which two the polygon is linked to (its spaces).
+      // Gravity: a pair of particles waits for the later of the two in key order: a
+      // valid point touching j lies at or above j's key, and the walk reaches j before
+      // it passes that key, or never needs it. Walls pair at once. Density visits every
+      // source and pairs at once: the order in which a point touching three elements is
+      // found decides which two the polygon is linked to (its spaces).
+      auto partner = [&](int j) {
         if (j == sid || !m_pactive[j] || (!m_density && m_visited[j] != m_stamp)) return;
         if (norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(sid, j, q);
-      });
+      };
+      if (!m_density && m_grid.dense()) {  // the visited ones, in the grid's order
+        m_grid.dense_cells(c, rq + m_rmax, [&](std::int64_t k) {
+          if (const int* head = m_visited_cells.find(static_cast<std::uint64_t>(k)))
+            for (int n = *head; n > 0; n = m_vnodes[n - 1].second) partner(m_vnodes[n - 1].first);
+        });
+      } else {
+        m_grid.query(c, rq + m_rmax, partner);
+      }
       near_segments(c, rq, m_near);
       for (int s : m_near)
         if (m_seg_active[s]) evaluate(sid, wall_elem(s), q);
