@@ -162,16 +162,25 @@ TEST(Contact, ProvenDoubleFilterAgreesWithExactSat) {
 // vertices an O(n + m) walk) against the full O(nm) SAT of penetration_depth: random
 // convex polygons of 3-60 vertices overlapping by a random translation, thresholds just
 // below, at and above the depth and far from it.
+namespace {
+// Two random convex polygons of 3 to max_vertices vertices, the second scaled and shifted
+// so that they often overlap.
+void random_pair(Rng& rng, int max_vertices, std::vector<Vec2>& a, std::vector<Vec2>& b) {
+  const Shape sa = make_random_convex(3 + (int)rng.below(max_vertices - 2), rng),
+              sb = make_random_convex(3 + (int)rng.below(max_vertices - 2), rng);
+  transform_shape(sa, 6.28 * rng.uniform01(), 1.0, 1.0, a);
+  transform_shape(sb, 6.28 * rng.uniform01(), 0.3 + rng.uniform01(), 0.3 + rng.uniform01(), b);
+  const Vec2 shift{1.6 * rng.uniform01() - 0.8, 1.6 * rng.uniform01() - 0.8};
+  for (Vec2& p : b) p = p + shift;
+}
+}  // namespace
+
 TEST(Penetration, AtLeastAgreesWithTheFullSat) {
   Rng rng(77);
   std::vector<Vec2> a, b;
   long deep = 0;
   for (int it = 0; it < 3000; ++it) {
-    const Shape sa = make_random_convex(3 + (int)rng.below(58), rng), sb = make_random_convex(3 + (int)rng.below(58), rng);
-    transform_shape(sa, 6.28 * rng.uniform01(), 1.0, 1.0, a);
-    transform_shape(sb, 6.28 * rng.uniform01(), 0.3 + rng.uniform01(), 0.3 + rng.uniform01(), b);
-    const Vec2 shift{1.6 * rng.uniform01() - 0.8, 1.6 * rng.uniform01() - 0.8};
-    for (Vec2& p : b) p = p + shift;
+    random_pair(rng, 60, a, b);
     const double d = penetration_depth(pv(a), pv(b));
     if (!(d > 0)) continue;
     ++deep;
@@ -195,9 +204,7 @@ TEST(Penetration, OverlappingInscribedDiscsBoundTheDepth) {
   std::vector<Vec2> a, b;
   long overlapping = 0;
   for (int it = 0; it < 3000; ++it) {
-    const Shape sa = make_random_convex(3 + (int)rng.below(38), rng), sb = make_random_convex(3 + (int)rng.below(38), rng);
-    transform_shape(sa, 6.28 * rng.uniform01(), 1.0, 1.0, a);
-    transform_shape(sb, 6.28 * rng.uniform01(), 0.3 + rng.uniform01(), 0.3 + rng.uniform01(), b);
+    random_pair(rng, 40, a, b);
     // A reference point anywhere inside: a random convex combination of three vertices.
     auto inside = [&](const std::vector<Vec2>& v) {
       double w[3] = {rng.uniform01() + 0.01, rng.uniform01() + 0.01, rng.uniform01() + 0.01};
@@ -206,8 +213,6 @@ TEST(Penetration, OverlappingInscribedDiscsBoundTheDepth) {
       for (int k = 0; k < 3; ++k) c = c + (w[k] / s) * v[rng.below(v.size())];
       return c;
     };
-    const Vec2 shift{1.6 * rng.uniform01() - 0.8, 1.6 * rng.uniform01() - 0.8};
-    for (Vec2& p : b) p = p + shift;
     const Vec2 ca = inside(a), cb = inside(b);
     const double ra = inradius_about(pv(a), ca), rb = inradius_about(pv(b), cb);
     for (const auto& [v, c, r] : {std::tuple{&a, ca, ra}, std::tuple{&b, cb, rb}}) {

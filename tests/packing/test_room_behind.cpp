@@ -45,6 +45,23 @@ Obstacles prefix(const Particle_set& ps, std::size_t n) {
   return {ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), n};
 }
 
+// The room-floor tests' setting: Torres's 5-7v packed by gravity, R = 10 pentagons and
+// heptagons, floors for a clearance of 7.5 at the heuristic's resolution; and the box
+// around a source's polygon grown by R on every side (where a polygon touching it has its
+// centroid).
+struct Floor_setting {
+  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
+  Packing pk = pack(s.domain, s.params);
+  const Particle_set& ps = pk.particles;
+  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
+  const Domain_locator loc{s.domain, 2 * R};
+};
+void box_around(Poly_view p, double R, Vec2& lo, Vec2& hi) {
+  lo = hi = p[0];
+  for (int k = 1; k < p.n; ++k) lo = {std::min(lo.x, p[k].x), std::min(lo.y, p[k].y)}, hi = {std::max(hi.x, p[k].x), std::max(hi.y, p[k].y)};
+  lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+}
+
 void expect_same_rooms(const std::vector<Room>& a, const std::vector<Room>& b, const std::string& what) {
   ASSERT_EQ(a.size(), b.size()) << what;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -169,21 +186,14 @@ TEST(RoomSearch, BehindTheFrontFindsTheSameRoomsAndChangesNoPacking) {
 // Oracle: the search without it. Boxes around every 7th particle of a gravity packing,
 // first searched over a prefix of the particles, then over longer ones.
 TEST(RoomSearch, LowestRoomFromTheLastFloorIsTheSameSearch) {
-  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
-  const Packing pk = pack(s.domain, s.params);
-  const Particle_set& ps = pk.particles;
+  const Floor_setting fs;
+  const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
   const std::size_t n = ps.count();
   ASSERT_GT(n, 60u);
-  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
-  const Domain_locator loc(s.domain, 2 * R);
   long with = 0, without = 0, compared = 0;
   for (std::size_t i = 0; i < n; i += 7) {
-    Vec2 lo = ps.poly(i)[0], hi = lo;
-    for (int k = 1; k < ps.poly(i).n; ++k) {
-      const Vec2 v = ps.poly(i)[k];
-      lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)}, hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-    }
-    lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+    Vec2 lo, hi;
+    box_around(ps.poly(i), R, lo, hi);
     Clearance_field f(loc, 2 * R);
     f.update(prefix(ps, i / 2));
     double known = lowest_room(f, threshold, lo, hi, s.params.gravity, resolution);
@@ -263,24 +273,17 @@ double eager_lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Ve
 }  // namespace
 
 TEST(RoomSearch, LowestRoomEvaluatesCellsWhenPoppedWithTheSameResult) {
-  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
-  const Packing pk = pack(s.domain, s.params);
-  const Particle_set& ps = pk.particles;
+  const Floor_setting fs;
+  const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
   const std::size_t n = ps.count();
   ASSERT_GT(n, 60u);
-  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
-  const Domain_locator loc(s.domain, 2 * R);
   long lazy = 0, eager = 0, compared = 0, found = 0;
   for (std::size_t m : {n / 2, n}) {
     Clearance_field f(loc, 2 * R);
     f.update(prefix(ps, m));
     for (std::size_t i = 0; i < n; i += 5) {
-      Vec2 lo = ps.poly(i)[0], hi = lo;
-      for (int k = 1; k < ps.poly(i).n; ++k) {
-        const Vec2 v = ps.poly(i)[k];
-        lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)}, hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
-      }
-      lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+      Vec2 lo, hi;
+      box_around(ps.poly(i), R, lo, hi);
       Room_near near;
       near.reach = R, near.poly = ps.poly(i), near.centre = ps.center[i], near.radius = ps.radius[i];
       const Room_near* restrictions[2] = {nullptr, &near};
@@ -330,13 +333,10 @@ double distance_to(Vec2 q, Poly_view p) {
 }  // namespace
 
 TEST(RoomSearch, LowestRoomNearASourceBoundsTheRoomWithinReach) {
-  Scene s = load_scene(src + "/data/torres/gravity_5-7v.json");
-  const Packing pk = pack(s.domain, s.params);
-  const Particle_set& ps = pk.particles;
+  const Floor_setting fs;
+  const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
   const std::size_t m = ps.count() / 2;
   ASSERT_GT(m, 30u);
-  const double R = 10, threshold = 7.5, resolution = 0.02 * threshold;
-  const Domain_locator loc(s.domain, 2 * R);
   Clearance_field f(loc, 2 * R);
   f.update(prefix(ps, m));
   const Vec2 down = s.params.gravity;
@@ -354,11 +354,8 @@ TEST(RoomSearch, LowestRoomNearASourceBoundsTheRoomWithinReach) {
       for (Vec2& v : seg) v = {dlo.x + (dhi.x - dlo.x) * rng.uniform01(), dlo.y + (dhi.y - dlo.y) * rng.uniform01()};
       near.poly = {seg.data(), 2}, near.centre = 0.5 * (seg[0] + seg[1]), near.radius = 0.5 * norm(seg[1] - seg[0]);
     }
-    Vec2 lo = near.poly[0], hi = lo;
-    for (int k = 1; k < near.poly.n; ++k)
-      lo = {std::min(lo.x, near.poly[k].x), std::min(lo.y, near.poly[k].y)},
-      hi = {std::max(hi.x, near.poly[k].x), std::max(hi.y, near.poly[k].y)};
-    lo = lo - Vec2{R, R}, hi = hi + Vec2{R, R};
+    Vec2 lo, hi;
+    box_around(near.poly, R, lo, hi);
     const double plain = lowest_room(f, threshold, lo, hi, down, resolution);
     const double restricted = lowest_room(f, threshold, lo, hi, down, resolution, nullptr, nullptr, -HUGE_VAL, &near);
     EXPECT_GE(restricted, plain) << "source " << i;
