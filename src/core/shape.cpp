@@ -41,7 +41,7 @@ Vec2 unit(double angle) {
 
 double polygon_area(Poly_view p) {
   double a = 0;
-  for (int i = 0; i < p.n; ++i) a += cross(p[i], p[(i + 1) % p.n]);
+  for (int i = 0; i < p.n; ++i) a += cross(p[i], p[next_index(i, p.n)]);
   return 0.5 * a;
 }
 
@@ -50,7 +50,7 @@ Vec2 polygon_centroid(Poly_view p) {
   const Vec2 o = p[0];
   double a = 0, cx = 0, cy = 0;
   for (int i = 0; i < p.n; ++i) {
-    const Vec2 u = p[i] - o, w = p[(i + 1) % p.n] - o;
+    const Vec2 u = p[i] - o, w = p[next_index(i, p.n)] - o;
     const double k = cross(u, w);
     a += k;
     cx += (u.x + w.x) * k;
@@ -197,7 +197,7 @@ double principal_angle_deg(Poly_view p) {
   const Vec2 c = polygon_centroid(p);
   double ixx = 0, iyy = 0, ixy = 0;  // second moments about c, by triangles (c, p_i, p_i+1)
   for (int i = 0; i < p.n; ++i) {
-    const Vec2 a = p[i] - c, b = p[(i + 1) % p.n] - c;
+    const Vec2 a = p[i] - c, b = p[next_index(i, p.n)] - c;
     const double cr = cross(a, b);
     ixx += cr * (a.y * a.y + a.y * b.y + b.y * b.y) / 12;
     iyy += cr * (a.x * a.x + a.x * b.x + b.x * b.x) / 12;
@@ -213,7 +213,7 @@ double principal_angle_deg(Poly_view p) {
 double inradius_about(Poly_view v, Vec2 c) {
   double d = HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
-    const Vec2 a = v[i], t = v[(i + 1) % v.n] - a;
+    const Vec2 a = v[i], t = v[next_index(i, v.n)] - a;
     d = std::min(d, cross(t, c - a) / norm(t));
   }
   return d;

@@ -103,17 +103,17 @@ void merge_locus(Poly_view a, const Negated_shape<K>& nb, std::vector<typename K
   int i = 0, j = 0;
   P pi = vertex_a(ia % n);
   while (i < n || j < m) {
-    const P& pj = pb[(ib + j) % m];
+    const P& pj = pb[wrap_index(ib + j, m)];
     out.push_back(add(pi, vec(origin, pj)));
     int take;  // -1: edge of A, +1: edge of B, 0: both (parallel, same direction)
     P next = pi;
     if (i == n) take = 1;
     else {
-      next = vertex_a((ia + i + 1) % n);
+      next = vertex_a(wrap_index(ia + i + 1, n));
       if (j == m) take = -1;
       else {
         const V ea = vec(pi, next);
-        const V eb = vec(pj, pb[(ib + j + 1) % m]);
+        const V eb = vec(pj, pb[wrap_index(ib + j + 1, m)]);
         take = compare_angle<K>(ea, eb);
       }
     }

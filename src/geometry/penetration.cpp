@@ -18,7 +18,7 @@ long double sat_overlap(Poly_view a, Poly_view b, long double stop, bool walk) {
   auto axes = [&](Poly_view x, Poly_view y) {
     int j = -1;  // walk: y's vertex of least projection on the previous axis
     for (int i = 0; i < x.n && depth >= stop; ++i) {
-      const Vec2 p = x[i], q = x[(i + 1) % x.n];
+      const Vec2 p = x[i], q = x[next_index(i, x.n)];
       const long double ex = (long double)q.x - p.x, ey = (long double)q.y - p.y;
       const long double l = std::sqrt(ex * ex + ey * ey);
       const long double nx = ey / l, ny = -ex / l;
@@ -31,7 +31,7 @@ long double sat_overlap(Poly_view a, Poly_view b, long double stop, bool walk) {
       } else {
         ly = proj(y[j]);
         for (int steps = 0; steps < y.n; ++steps) {
-          const int k = (j + 1) % y.n;
+          const int k = next_index(j, y.n);
           const long double lk = proj(y[k]);
           if (!(lk <= ly)) break;
           j = k, ly = lk;
@@ -54,7 +54,7 @@ long double mean_depth(Poly_view x, Poly_view y, long double& m) {
   px /= x.n, py /= x.n;
   long double d = HUGE_VALL;
   for (int i = 0; i < y.n; ++i) {
-    const Vec2 u = y[i], w = y[(i + 1) % y.n];
+    const Vec2 u = y[i], w = y[next_index(i, y.n)];
     const long double ex = (long double)w.x - u.x, ey = (long double)w.y - u.y;
     d = std::min(d, (ex * (py - u.y) - ey * (px - u.x)) / std::sqrt(ex * ex + ey * ey));  // CCW: inside > 0
     m = std::max({m, std::fabs((long double)u.x), std::fabs((long double)u.y)});

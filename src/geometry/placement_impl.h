@@ -146,22 +146,23 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
   // Boxes grown by 1e-12 of their size and position, so that nearly collinear edges a
   // few ulps apart still meet the box test.
   for (int j = 0; j < m; ++j) {
-    const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[(j + 1) % m].bbox());
+    const int j1 = next_index(j, m);
+    const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[j1].bbox());
     // An edge outside the other locus's box, or wholly left of the side line, is skipped.
-    if (CGAL::do_overlap(b, all1) && !(code(l2, left2, j) & code(l2, left2, (j + 1) % m))) box2.push_back({j, b});
+    if (CGAL::do_overlap(b, all1) && !(code(l2, left2, j) & code(l2, left2, j1))) box2.push_back({j, b});
   }
   if (box2.empty()) return;
   auto do_int = K().do_intersect_2_object();
   auto inter = K().intersect_2_object();
   for (int i = 0; i < n; ++i) {
-    const int i1 = (i + 1) % n;
+    const int i1 = next_index(i, n);
     const P& p0 = l1[i];
     const P& p1 = l1[i1];
     const CGAL::Bbox_2 b1 = p0.bbox() + p1.bbox();
     if (!CGAL::do_overlap(b1, all2) || (code(l1, left1, i) & code(l1, left1, i1))) continue;
     const S s1(p0, p1);
     for (const auto& [j, b2] : box2) {
-      const int j1 = (j + 1) % m;
+      const int j1 = next_index(j, m);
       if (!CGAL::do_overlap(b1, b2)) continue;
       const S s2(l2[j], l2[j1]);
       // Nearly collinear overlapping edges (a lattice whose coordinates were rounded):

@@ -20,7 +20,7 @@ double signed_polygon_distance(Vec2 q, Poly_view p) {
   bool inside = true;
   double best = HUGE_VAL;
   for (int i = 0; i < p.n; ++i) {
-    const Vec2 a = p[i], t = p[(i + 1) % p.n] - a;
+    const Vec2 a = p[i], t = p[next_index(i, p.n)] - a;
     if (!(cross(t, q - a) < 0)) continue;
     inside = false;
     const double u = std::clamp(dot(q - a, t) / norm2(t), 0.0, 1.0);
@@ -29,7 +29,7 @@ double signed_polygon_distance(Vec2 q, Poly_view p) {
   if (!inside) return std::sqrt(best);
   double depth2 = HUGE_VAL;  // squared distance to the nearest edge line
   for (int i = 0; i < p.n; ++i) {
-    const Vec2 t = p[(i + 1) % p.n] - p[i];
+    const Vec2 t = p[next_index(i, p.n)] - p[i];
     const double c = cross(t, q - p[i]), l2 = norm2(t);
     if (l2 > 0) depth2 = std::min(depth2, c * c / l2);
   }
@@ -42,7 +42,7 @@ namespace {
 // its divisions).
 bool in_convex(Vec2 q, Poly_view p) {
   for (int i = 0; i < p.n; ++i)
-    if (cross(p[(i + 1) % p.n] - p[i], q - p[i]) < 0) return false;
+    if (cross(p[next_index(i, p.n)] - p[i], q - p[i]) < 0) return false;
   return true;
 }
 

@@ -36,13 +36,19 @@ struct Poly_view {
   const Vec2& operator[](int i) const { return p[i]; }
 };
 
+/// (i + 1) % n for 0 <= i < n, and i % n for 0 <= i < 2n, without a division: the
+/// polygon loops' next vertex, where the modulo's integer division cost more than the
+/// arithmetic of a pentagon's edge (a third of signed_polygon_distance).
+inline int next_index(int i, int n) { return i + 1 < n ? i + 1 : 0; }
+inline int wrap_index(int i, int n) { return i < n ? i : i - n; }
+
 /// The gap between the polygon v and the segment ab when they do not cross: the nearest
 /// points pair a vertex of one with an edge of the other (a fine curved ring touches a
 /// particle's edge with its vertex).
 inline double polygon_segment_gap(Poly_view v, Vec2 a, Vec2 b) {
   double g = HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
-    const Vec2 p = v[i], q = v[(i + 1) % v.n];
+    const Vec2 p = v[i], q = v[next_index(i, v.n)];
     g = std::min({g, segment_distance(p, a, b), segment_distance(a, p, q), segment_distance(b, p, q)});
   }
   return g;
