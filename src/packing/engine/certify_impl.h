@@ -14,16 +14,16 @@ void Placement_engine<K>::overlapped(Poly_view v, Vec2 c, double r, int d, int e
   const auto& ps = m_out.particles;
   double rv = -1;  // v's inradius about c, when first needed
   m_grid.query(c, r + m_rmax, [&](int j) {
+    if (fast && (j == d || j == e)) return;
     const double rr = (r + ps.radius[j]) * (1 + tol::broad_margin);
     const double dist2 = norm2(ps.center[j] - c);
     if (dist2 > rr * rr) return;
     if (discs_overlap(v, c, r, rv, j, dist2, 0)) {  // then so do they, whatever the test below says
-      if (!(fast && (j == d || j == e))) out.push_back(j);
+      out.push_back(j);
       return;
     }
     const Poly_view w = ps.poly(j);
     if (fast) {
-      if (j == d || j == e) return;
       if (gjk_distance(v, w).overlap) out.push_back(j);
       return;
     }

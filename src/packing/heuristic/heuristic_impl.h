@@ -461,8 +461,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       // it passes that key, or never needs it. Walls pair at once. Density visits every
       // source and pairs at once: the order in which a point touching three elements is
       // found decides which two the polygon is linked to (its spaces).
-      auto partner = [&](int j) {
-        if (j == sid || !m_pactive[j] || (!m_density && m_visited[j] != m_stamp)) return;
+      auto partner = [&](int j) {  // j visited already, or density
+        if (j == sid || !m_pactive[j]) return;
         if (norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(sid, j, q);
       };
@@ -472,7 +472,9 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
             for (int n = *head; n > 0; n = m_vnodes[n - 1].second) partner(m_vnodes[n - 1].first);
         });
       } else {
-        m_grid.query(c, rq + m_rmax, partner);
+        m_grid.query(c, rq + m_rmax, [&](int j) {
+          if (m_density || m_visited[j] == m_stamp) partner(j);
+        });
       }
       near_segments(c, rq, m_near);
       for (int s : m_near)
