@@ -18,10 +18,17 @@ void Placement_engine<K>::near_segments(Vec2 c, double r, std::vector<int>& out)
 // Does the particle cross segment s (interiors meet)? Filter first, then exact.
 template <class K>
 bool Placement_engine<K>::crosses(Poly_view v, int s) {
+  Vec2 lo, hi;
+  bounding_box(v, lo, hi);
+  return crosses(v, s, lo, hi);
+}
+
+template <class K>
+bool Placement_engine<K>::crosses(Poly_view v, int s, Vec2 lo, Vec2 hi) {
   const Boundary_segment& b = m_segs[s];
   // Near a fine curved ring most of the segments the grid reports are beside the
   // particle (300 holes of 64 vertices: 62 % of the calls end here).
-  if (boxes_apart(v, b.a, b.b) || strictly_left_of_line(v, b.a, b.b)) return false;
+  if (box_apart(lo, hi, b.a, b.b) || strictly_left_of_line(v, b.a, b.b)) return false;
   const Vec2 two[2] = {b.a, b.b};
   if (separated_along(v, Poly_view{two, 2}, b.b - b.a) || separated_along(Poly_view{two, 2}, v, b.b - b.a) ||
       separated_along(v, Poly_view{two, 2}, b.a - b.b) || separated_along(Poly_view{two, 2}, v, b.a - b.b))
@@ -38,8 +45,10 @@ bool Placement_engine<K>::contained(Poly_view v, Vec2 c, double r) {
   // No boundary within the circumscribed disc: the particle touches d (inside), so the
   // whole disc is inside. (The first particle is checked with domain_side directly.)
   if (m_segs_near.empty()) return true;
+  Vec2 lo, hi;
+  bounding_box(v, lo, hi);
   for (int s : m_segs_near)
-    if (crosses(v, s)) return false;
+    if (crosses(v, s, lo, hi)) return false;
   return m_loc->side(c) > 0;
 }
 

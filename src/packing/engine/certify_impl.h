@@ -160,9 +160,11 @@ bool Placement_engine<K>::certify(Candidate& cand, Vec2& c, int d, int e, int wa
   for (int pass = 0;; ++pass) {
     instance(cand, c, m_tmp);
     const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+    Vec2 vlo, vhi;
+    bounding_box(v, vlo, vhi);
     enum { clear, rounded, tiny_wall, outside };
     auto crossing = [&](int s) {
-      if (!crosses(v, s)) return clear;
+      if (!crosses(v, s, vlo, vhi)) return clear;
       if (touches_by_construction(s, d, e) || s == wall) return rounded;
       // Crossed by a rounding of the touching position only (the particle touches the
       // common vertex of two walls, one of them d or e): repaired like a particle's.

@@ -92,6 +92,9 @@ class Placement_engine {
   // ---- the boundary (boundary_impl.h) -------------------------------------------------
   void near_segments(Vec2 c, double r, std::vector<int>& out);
   bool crosses(Poly_view v, int s);
+  // The same, with v's bounding box [lo, hi] computed once by a caller that tests many
+  // segments (its first filter; a fine curved ring's segments are mostly beside v).
+  bool crosses(Poly_view v, int s, Vec2 lo, Vec2 hi);
   bool contained(Poly_view v, Vec2 c, double r);
   double line_distance(Poly_view v, int s) const;  // Eq. 6-10
   // Its two parts: the Eq. 6 height of the particle's lowest vertex over the line, and

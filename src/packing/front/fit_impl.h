@@ -119,12 +119,17 @@ typename Front_packer<K>::Fit Front_packer<K>::treat_boundary(int d, int e, Cand
     int target = -1;
     double td = HUGE_VAL;
     bool crossing = false;
+    Vec2 vlo, vhi;
+    bounding_box(v, vlo, vhi);
     for (int s : m_segs_near) {
       if (touches_by_construction(s, d, e)) continue;
       // line_distance(v, s), its active-area part only where the height may decide.
       const double dist = this->line_height(v, s);
       if (dist < 0) {
-        if (!this->in_active_area(v, s) || !crosses(v, s)) continue;
+        // Below the line but boxes apart: not crossed (crosses' own first test, taken
+        // before the active area; most of a hole's far side lands here).
+        if (box_apart(vlo, vhi, m_segs[s].a, m_segs[s].b)) continue;
+        if (!this->in_active_area(v, s) || !crosses(v, s, vlo, vhi)) continue;
         if (!crossing || dist < td) { target = s; td = dist; }
         crossing = true;
       } else if (!crossing && round == 0 && m_p.grow_to_boundary && dist < td && this->in_active_area(v, s)) {
@@ -196,9 +201,12 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
   near_segments(c0, 2 * cand.radius, m_walls);
   if (m_walls.empty()) return false;
   instance(cand, c0, m_tmp);
-  std::vector<std::pair<double, int>> order;
+  // The three nearest walls by line distance (pairs are unique by the wall: a partial
+  // sort gives the full sort's first three).
+  std::vector<std::pair<double, int>>& order = m_wall_order;
+  order.clear();
   for (int s : m_walls) order.push_back({line_distance({m_tmp.data(), (int)m_tmp.size()}, s), s});
-  std::sort(order.begin(), order.end());
+  std::partial_sort(order.begin(), order.begin() + std::min<std::size_t>(3, order.size()), order.end());
   const Vec2 rd = ref(d, e), re = ref(e, d);
   int tried[3] = {-1, -1, -1};
   for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
