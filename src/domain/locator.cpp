@@ -54,16 +54,17 @@ int Domain_locator::crossings(Vec2 u, Vec2 v, const int* cells, int ncells, bool
   const Vec2 lo{std::min(u.x, v.x), std::min(u.y, v.y)}, hi{std::max(u.x, v.x), std::max(u.y, v.y)};
   for (int c = 0; c < ncells; ++c)
     for (const int* it = m_grid.cell_begin(cells[c]); it != m_grid.cell_end(cells[c]); ++it) {
+      const Vec2 sa = m_segs[*it].a, sb = m_segs[*it].b;
+      // Disjoint bounding boxes: the closed segments cannot meet (exact; most of a
+      // cell's segments are rejected here, before four orientation tests). A segment
+      // of both cells is rejected in both; only one that passes is deduplicated.
+      if (std::max(sa.x, sb.x) < lo.x || std::min(sa.x, sb.x) > hi.x || std::max(sa.y, sb.y) < lo.y ||
+          std::min(sa.y, sb.y) > hi.y)
+        continue;
       if (ncells > 1) {
         if (m_seen[*it] == m_stamp) continue;
         m_seen[*it] = m_stamp;
       }
-      const Vec2 sa = m_segs[*it].a, sb = m_segs[*it].b;
-      // Disjoint bounding boxes: the closed segments cannot meet (exact; most of a
-      // cell's segments are rejected here, before four orientation tests).
-      if (std::max(sa.x, sb.x) < lo.x || std::min(sa.x, sb.x) > hi.x || std::max(sa.y, sb.y) < lo.y ||
-          std::min(sa.y, sb.y) > hi.y)
-        continue;
       const P a = pt(sa), b = pt(sb);
       const auto o1 = CGAL::orientation(a, b, pu), o2 = CGAL::orientation(a, b, pv);
       const auto o3 = CGAL::orientation(pu, pv, a), o4 = CGAL::orientation(pu, pv, b);

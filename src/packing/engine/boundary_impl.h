@@ -6,7 +6,11 @@
 
 namespace afpack::detail {
 
-// Boundary segments whose bbox cells meet the particle's disc, deduplicated.
+// Boundary segments whose bbox cells meet the particle's disc, deduplicated. The cells'
+// set is wider than the segments whose own box meets the disc's, and Alg. 4 grows to
+// lines in it: narrowed to the box, the particles grown to a wall beyond it are lost
+// (300 holes: density 0.7203 -> 0.7191, ib_horseshoe 0.7372 -> 0.7345, filtered), while
+// the crossing tests gain nothing measurable (their first filter is that box test).
 template <class K>
 void Placement_engine<K>::near_segments(Vec2 c, double r, std::vector<int>& out) {
   out.clear();

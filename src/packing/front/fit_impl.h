@@ -201,15 +201,24 @@ bool Front_packer<K>::wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2
   near_segments(c0, 2 * cand.radius, m_walls);
   if (m_walls.empty()) return false;
   instance(cand, c0, m_tmp);
-  // The three nearest walls by line distance (pairs are unique by the wall: a partial
-  // sort gives the full sort's first three).
-  std::vector<std::pair<double, int>>& order = m_wall_order;
-  order.clear();
-  for (int s : m_walls) order.push_back({line_distance({m_tmp.data(), (int)m_tmp.size()}, s), s});
-  std::partial_sort(order.begin(), order.begin() + std::min<std::size_t>(3, order.size()), order.end());
+  // The three nearest walls by (line distance, wall), kept as they come. A wall's key is
+  // at least (its line height, wall), so one whose height does not beat the third key
+  // needs no active-area test (most of the walls near a fine curved ring).
+  const Poly_view v0{m_tmp.data(), (int)m_tmp.size()};
+  std::pair<double, int> order[3];
+  std::size_t kept = 0;
+  for (int s : m_walls) {
+    const double h = this->line_height(v0, s);
+    if (kept == 3 && !(std::pair<double, int>{h, s} < order[2])) continue;
+    const std::pair<double, int> key{this->in_active_area(v0, s) ? h : HUGE_VAL, s};
+    if (kept == 3 && !(key < order[2])) continue;
+    std::size_t k = kept < 3 ? kept++ : 2;
+    for (; k > 0 && key < order[k - 1]; --k) order[k] = order[k - 1];
+    order[k] = key;
+  }
   const Vec2 rd = ref(d, e), re = ref(e, d);
   int tried[3] = {-1, -1, -1};
-  for (std::size_t k = 0; k < order.size() && k < 3; ++k) {
+  for (std::size_t k = 0; k < kept; ++k) {
     const int w = order[k].second, piece = hole_piece(w);
     if (piece >= 0 && std::count(tried, tried + 3, piece)) continue;  // that piece again
     if (piece >= 0 && (piece == piece_of(d) || piece == piece_of(e))) continue;  // place_on's own pair

@@ -228,7 +228,6 @@ class Front_packer : Placement_engine<K> {
     }
   };
   std::priority_queue<Heap_entry> m_heap;
-  std::vector<std::pair<double, int>> m_wall_order;  // wall_fallback's walls by distance
   int m_fb_el = -2, m_fb_wall = -1;  // what the last wall_fallback placed against
   int m_fb_piece = -1;               // ... and the hole piece that wall is an edge of (or -1)
   int m_layer_wall = -2;             // open form, layers: the first layer's wall element (-2: none)
