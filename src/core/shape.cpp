@@ -40,8 +40,12 @@ Vec2 unit(double angle) {
 }  // namespace
 
 double polygon_area(Poly_view p) {
+  // About the first vertex: the products stay the size of the polygon, not of its
+  // position (tiny particles at 1e6 summed to areas off by 1e-4 from the origin's).
+  if (p.n < 3) return 0;
+  const Vec2 o = p[0];
   double a = 0;
-  for (int i = 0; i < p.n; ++i) a += cross(p[i], p[next_index(i, p.n)]);
+  for (int i = 1; i + 1 < p.n; ++i) a += cross(p[i] - o, p[i + 1] - o);
   return 0.5 * a;
 }
 

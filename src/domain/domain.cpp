@@ -11,6 +11,7 @@
 #include <cstdio>
 
 #include "afpack/core/error.h"
+#include "afpack/core/shape.h"
 #include "afpack/core/tolerances.h"
 
 namespace afpack {
@@ -177,11 +178,7 @@ std::vector<Boundary_segment> Domain::segments() const {
 }
 
 double Domain::area() const {
-  auto ring_area = [](const Ring& r) {
-    double a = 0;
-    for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i] - r[0], r[(i + 1) % r.size()] - r[0]);
-    return 0.5 * a;
-  };
+  auto ring_area = [](const Ring& r) { return polygon_area({r.data(), static_cast<int>(r.size())}); };
   double a = 0;
   for (const Region& g : regions) {
     a += ring_area(g.outer);
@@ -228,11 +225,7 @@ double band_area(const Domain& d, Vec2 g, double lo, double hi) {
     }
     return out;
   };
-  auto ring_area = [](const Ring& r) {
-    double a = 0;
-    for (std::size_t i = 1; i + 1 < r.size(); ++i) a += cross(r[i] - r[0], r[i + 1] - r[0]);
-    return 0.5 * a;
-  };
+  auto ring_area = [](const Ring& r) { return polygon_area({r.data(), static_cast<int>(r.size())}); };
   double a = 0;
   for (const Region& rg : d.regions) {
     a += ring_area(clip(clip(rg.outer, lo, 1), hi, -1));

@@ -64,8 +64,7 @@ std::vector<Contact_feature> boundary_vertex_on_edge(const Ring_table& t) {
 }  // namespace
 
 void Polygon_list::add(const Ring& r) {
-  double a = 0;
-  for (std::size_t i = 0; i < r.size(); ++i) a += cross(r[i], r[(i + 1) % r.size()]);
+  const double a = polygon_area({r.data(), static_cast<int>(r.size())});
   if (a >= 0) verts.insert(verts.end(), r.begin(), r.end());
   else verts.insert(verts.end(), r.rbegin(), r.rend());
   first.push_back(static_cast<std::uint32_t>(verts.size()));

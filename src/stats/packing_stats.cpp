@@ -32,9 +32,7 @@ double strip_area(const Vec2* v, std::size_t n, Vec2 u, double lo, double hi) {
     a.swap(b);
     if (a.empty()) return 0;
   }
-  double s = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) s += cross(a[i], a[(i + 1) % a.size()]);
-  return 0.5 * s;
+  return polygon_area({a.data(), static_cast<int>(a.size())});
 }
 
 }  // namespace

@@ -2,7 +2,11 @@
 // transform, hull cleaning, the superellipse chord-height bound.
 #include <gtest/gtest.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+
 #include <cmath>
+#include <vector>
 
 #include "afpack/core/detmath.h"
 #include "afpack/core/error.h"
@@ -151,4 +155,25 @@ TEST(Shape, JitteredRegularStaysWithinItsJitter) {
     for (int i = 0; i < n; ++i) EXPECT_NEAR(norm(r.v[(i + 1) % n] - r.v[i]), 2 * std::sin(M_PI / n), 1e-12);
   }
   EXPECT_THROW(make_jittered_regular(5, 36, rng), Input_error);
+}
+
+// The area of a small polygon far from the origin, against the exact area of the same
+// doubles (CGAL Epeck): the shoelace about the origin lost it to cancellation (particles
+// of size 1e-3 at 1e6 summed to a density of -2.07 in report.json).
+TEST(Shape, AreaFarFromTheOriginIsTheExactAreaOfItsDoubles) {
+  Rng rng(11);
+  for (const Vec2 off : {Vec2{0, 0}, Vec2{1e6, 1e6}, Vec2{-3e5, 2.5e4}, Vec2{1e8, -1e8}}) {
+    for (int k = 0; k < 50; ++k) {
+      const int n = 3 + static_cast<int>(rng.uniform01() * 10);
+      const double size = std::pow(10.0, -3 + 3 * rng.uniform01());
+      std::vector<Vec2> v;
+      const Shape s = make_regular(n);
+      transform_shape(s, 6.28 * rng.uniform01(), size, size, v);
+      for (Vec2& p : v) p = p + off;
+      CGAL::Polygon_2<CGAL::Epeck> exact;
+      for (const Vec2& p : v) exact.push_back(CGAL::Epeck::Point_2(p.x, p.y));
+      const double want = CGAL::to_double(exact.area());
+      EXPECT_NEAR(polygon_area({v.data(), n}), want, 1e-9 * want) << "n " << n << " size " << size << " at " << off.x;
+    }
+  }
 }
