@@ -86,6 +86,25 @@ void Particle_grid::insert(int id, Vec2 c) {
   m_head[k] = id;
 }
 
+void Particle_grid::remove(int id, Vec2 c) {
+  std::size_t k;
+  if (m_dense) {
+    k = static_cast<std::size_t>(iy(c.y) * m_nx + ix(c.x));
+  } else {
+    k = find(ix(c.x) * m_ny + iy(c.y));
+    if (m_keys[k] == empty_key) return;
+  }
+  if (m_head[k] == id) {
+    m_head[k] = m_next[id];
+  } else {
+    int p = m_head[k];
+    while (p >= 0 && m_next[p] != id) p = m_next[p];
+    if (p < 0) return;
+    m_next[p] = m_next[id];
+  }
+  m_next[id] = -1;
+}
+
 void Segment_grid::init(Vec2 lo, Vec2 hi, double h, const std::vector<std::pair<Vec2, Vec2>>& segs) {
   m_index.init(lo, hi, h, 4 << 20);
   const std::size_t nc = static_cast<std::size_t>(m_index.cells());

@@ -42,6 +42,9 @@ class Particle_grid {
  public:
   void init(Vec2 lo, Vec2 hi, double h, std::int64_t max_cells);
   void insert(int id, Vec2 c);
+  /// Takes out particle id, inserted at c; the others keep their order in queries (the
+  /// cell stays occupied, so a hashed grid's queries visit the same cells as before).
+  void remove(int id, Vec2 c);
   /// Calls f(id) for every particle whose centre lies in a cell meeting the box
   /// [c - r, c + r]; r must be >= (query radius + largest particle radius).
   template <class F>

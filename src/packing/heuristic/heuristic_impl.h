@@ -162,6 +162,18 @@ class Heuristic_packer : Placement_engine<K> {
   /// The tier a polygon of inradius `inr` walks (gravity; density: 0), created on first use.
   int tier_for(double inr);
   void mark_dirty_near(Vec2 c, double r);
+  // Density's retirement test of particle sid (see place_one): due, and if so, the next
+  // one is scheduled.
+  static constexpr long space_test_period = 8;
+  std::vector<long> m_space_next;   // per particle: the polygon from which its next test is due
+  std::vector<double> m_space_amin;  // per particle: m_area_min at its last test
+  long m_polygon = 0;                // the list entries tried so far
+  bool space_test_due(int sid) {
+    if (m_polygon < m_space_next[sid] && m_space_amin[sid] == m_area_min) return false;
+    m_space_next[sid] = m_polygon + space_test_period;
+    m_space_amin[sid] = m_area_min;
+    return true;
+  }
   // Density: the spaces element and edge (a ring's wall) of source el.
   std::pair<int, int> space_of(int el) const {
     return el >= 0 ? std::pair<int, int>{m_part_elem[el], -1} : m_seg_elem[wall_of(el)];
@@ -173,6 +185,9 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<int> m_seg_active;  // per segment: active chunks
   std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
   std::vector<char> m_pactive;
+  // The active particles only, in the engine grid's cells and order: a source's partner
+  // search skips the retired ones (most of a density cluster's inside) without a visit.
+  Particle_grid m_active;
   std::vector<Tier> m_tiers;
   int m_tier = 0;  // the current polygon's
   bool m_tiered = false;  // the list's inradii span tier_span or more (gravity)
@@ -334,9 +349,11 @@ template <class K>
 void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
   const auto& ps = m_out.particles;
   const double reach = r + 2 * m_reach;
-  m_grid.query(c, reach + m_rmax, [&](int j) {
-    if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j])
+  m_active.query(c, reach + m_rmax, [&](int j) {
+    if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j]) {
       for (Tier& t : m_tiers) t.pdirty[j] = 1;
+      if (m_density) m_space_next[j] = 0;
+    }
   });
   // Chunks: those of the segments near the new particle, within reach along them.
   near_segments(c, reach, m_near);
@@ -410,6 +427,7 @@ void Heuristic_packer<K>::mark_visited(int sid) {
 template <class K>
 bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   ++m_stamp;
+  ++m_polygon;
   m_visited_cells.clear();
   m_vnodes.clear();
   m_pool_used = 0;
@@ -442,8 +460,12 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       }
     }
     // Density: a particle whose spaces are all smaller than any polygon to come is
-    // retired (Torres's test; sound, as spaces only shrink).
-    if (m_density && sid >= 0 && m_spaces.largest_adjacent(m_part_elem[sid]) < m_area_min) {
+    // retired (Torres's test; sound, as spaces only shrink). Tested when a polygon was
+    // placed near it or the smallest area to come changed since its last test, else
+    // every few polygons: a polygon touching a source lies in one of its spaces, so a
+    // source retired late only costs its pairs' candidates, none of them valid, and the
+    // packing is the same (its cycles' areas are a walk up a treap per arc).
+    if (m_density && sid >= 0 && space_test_due(sid) && m_spaces.largest_adjacent(m_part_elem[sid]) < m_area_min) {
       if (key_of(sid) == it->first) rekey.push_back({sid, it->first});  // else queued for rekeying above
       key_of(sid) = HUGE_VAL;
       continue;
@@ -472,7 +494,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
             for (int n = *head; n > 0; n = m_vnodes[n - 1].second) partner(m_vnodes[n - 1].first);
         });
       } else {
-        m_grid.query(c, rq + m_rmax, [&](int j) {
+        m_active.query(c, rq + m_rmax, [&](int j) {
           if (m_density || m_visited[j] == m_stamp) partner(j);
         });
       }
@@ -483,7 +505,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       const Chunk& ch = m_chunks[-1 - sid];
       const Vec2 mid = 0.5 * (ch.a + ch.b);
       const double half = 0.5 * norm(ch.b - ch.a), rq = half + D;
-      m_grid.query(mid, rq + m_rmax, [&](int j) {
+      m_active.query(mid, rq + m_rmax, [&](int j) {
         if (!m_pactive[j]) return;
         if (norm(ps.center[j] - mid) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(wall_elem(ch.seg), j, q);
@@ -504,7 +526,10 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       }
       if (m_tier > 0) continue;
       ++m_out.stats.deactivated;  // in tier 0: no source at all
-      if (sid >= 0) m_pactive[sid] = 0;
+      if (sid >= 0) {
+        m_pactive[sid] = 0;
+        m_active.remove(sid, ps.center[sid]);
+      }
       else {
         m_chunks[-1 - sid].active = false;
         --m_seg_active[m_chunks[-1 - sid].seg];
@@ -531,6 +556,9 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   double lowest = HUGE_VAL;
   for (const Vec2& v : m_tmp) lowest = std::min(lowest, height(v));
   m_pactive.push_back(1);
+  m_active.insert(id, ps.center[id]);
+  m_space_next.push_back(0);
+  m_space_amin.push_back(-1);
   m_visited.push_back(0);
   for (Tier& t : m_tiers) {
     t.pkey.push_back(lowest - m_reach - m_tie);
@@ -546,6 +574,7 @@ template <class K>
 Packing Heuristic_packer<K>::run() {
   m_t0 = std::chrono::steady_clock::now();
   this->init_engine();
+  m_active = m_grid;  // empty, the same cells
   Vec2 lo, hi;
   m_dom.bbox(lo, hi);
   m_tie = 1e-9 * std::max(m_dom_mag, norm(hi - lo));
