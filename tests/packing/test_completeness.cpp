@@ -173,6 +173,41 @@ TEST(ParticleGrid, HashedAndDenseReportTheSameNeighbours) {
   }
 }
 
+// Removing particles (the heuristics' grid of active sources): every query reports the
+// full grid's particles less the removed ones, in the full grid's order, dense and hashed.
+TEST(ParticleGrid, RemoveKeepsTheOthersInOrder) {
+  for (const std::int64_t cells : {std::int64_t(1) << 20, std::int64_t(16)}) {
+    Particle_grid full, part;
+    full.init({0, 0}, {50, 50}, 1.0, cells);
+    part.init({0, 0}, {50, 50}, 1.0, cells);
+    Rng rng(5);
+    std::vector<Vec2> c;
+    std::vector<char> gone;
+    for (int i = 0; i < 3000; ++i) {
+      c.push_back({50 * rng.uniform01(), 50 * rng.uniform01() * rng.uniform01()});
+      full.insert(i, c.back());
+      part.insert(i, c.back());
+      gone.push_back(0);
+      // Remove older ones as we go, some twice (a no-op), heads and middles of cell lists.
+      if (i % 3 == 2) {
+        const int j = static_cast<int>(rng.uniform01() * i);
+        part.remove(j, c[j]);
+        gone[j] = 1;
+      }
+    }
+    for (int k = 0; k < 300; ++k) {
+      const Vec2 q{50 * rng.uniform01(), 50 * rng.uniform01()};
+      const double r = k % 30 == 0 ? 40.0 : 3 * rng.uniform01();
+      std::vector<int> want, got;
+      full.query(q, r, [&](int id) {
+        if (!gone[id]) want.push_back(id);
+      });
+      part.query(q, r, [&](int id) { got.push_back(id); });
+      ASSERT_EQ(got, want) << (cells > 16 ? "dense" : "hashed") << " query " << k;
+    }
+  }
+}
+
 // Every paper and hard scene, 10 seeds, both forms, filtered: certified and no room left
 // (largest empty disc below the smallest circumradius, to find_room's resolution).
 TEST(SeedSweep, PaperAndHardScenesLeaveNoRoom) {
