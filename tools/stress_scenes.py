@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""Random scenes wider than the ctest generator, packed and checked, by hand.
+
+    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress]
+
+Domains: rectangles of aspect up to 8, circles, regular polygons, stars, C and L shapes,
+annuli, boxes with up to 9 holes (circles, squares, triangles); scales 1e-3 to 1e3 and
+offsets up to 1e6. Shapes: regular 3-12-gons (some jittered), random convex polygons,
+ellipses, superellipses, rectangles of aspect up to 4, mixes of up to three; size ratios
+up to 5. Every method; kernels filtered, exact and fast. Each scene is packed with
+`afpack pack` and reported with its exit code, particles, density, certification and
+room left. A line starts with FAIL where a filtered or exact packing is not certified,
+a front form stopped before max_particles with room left, the density is outside (0, 1),
+or there is no report. Exit 1 if any line failed.
+"""
+import json, math, os, random, subprocess, sys
+
+
+def circle(cx, cy, r, k, ccw=True):
+    pts = [(cx + r * math.cos(2 * math.pi * i / k), cy + r * math.sin(2 * math.pi * i / k)) for i in range(k)]
+    return pts if ccw else pts[::-1]
+
+
+def scene(R):
+    sc = R.choice([1, 1, 1, 0.001, 0.05, 20, 1000])
+    off = R.choice([(0, 0), (0, 0), (1e4, -3e3), (1e6, 1e6), (-250.5, 77.25)])
+    T = lambda p: (off[0] + sc * p[0], off[1] + sc * p[1])
+    kind = R.choice(["rect", "circle", "regular", "star", "C", "L", "annulus", "holes", "holes"])
+    holes = []
+    if kind == "rect":
+        w = R.uniform(15, 40)
+        h = max(6, w / R.choice([1, 2, 4, 8]) if R.random() < 0.5 else w * R.uniform(0.5, 1))
+        outer = [(0, 0), (w, 0), (w, h), (0, h)]
+    elif kind == "circle":
+        outer = circle(0, 0, R.uniform(8, 20), R.choice([16, 48, 128]))
+    elif kind == "regular":
+        outer = circle(0, 0, R.uniform(10, 22), R.randint(3, 9))
+    elif kind == "star":
+        k, r = R.randint(5, 14), R.uniform(12, 22)
+        outer = []
+        for j in range(2 * k):
+            rr = r if j % 2 == 0 else r * R.uniform(0.5, 0.8)
+            outer.append((rr * math.cos(math.pi * j / k), rr * math.sin(math.pi * j / k)))
+    elif kind == "C":
+        r1 = R.uniform(14, 22); r0 = r1 * R.uniform(0.4, 0.6); a0 = R.uniform(0.3, 1.0); k = 40
+        span = 2 * math.pi - 2 * a0
+        outer = [(r1 * math.cos(a0 + span * j / k), r1 * math.sin(a0 + span * j / k)) for j in range(k + 1)]
+        outer += [(r0 * math.cos(a0 + span * (k - j) / k), r0 * math.sin(a0 + span * (k - j) / k)) for j in range(k + 1)]
+    elif kind == "L":
+        a = R.uniform(20, 35); b = a * R.uniform(0.3, 0.6)
+        outer = [(0, 0), (a, 0), (a, b), (b, b), (b, a), (0, a)]
+    elif kind == "annulus":
+        r1 = R.uniform(14, 22)
+        outer = circle(0, 0, r1, 64)
+        holes = [circle(0, 0, r1 * R.uniform(0.3, 0.6), R.choice([12, 64]), False)]
+    else:
+        w = R.uniform(25, 45)
+        outer = [(0, 0), (w, 0), (w, w), (0, w)]
+        cells = [(x, y) for x in range(1, 5) for y in range(1, 5)]
+        R.shuffle(cells)
+        for (x, y) in cells[:R.randint(1, 9)]:
+            cx, cy = x * w / 5 + R.uniform(-1, 1), y * w / 5 + R.uniform(-1, 1)
+            r = R.uniform(1.0, w / 14)
+            hk = R.choice(["circle", "square", "tri"])
+            if hk == "circle": holes.append(circle(cx, cy, r, R.choice([8, 24, 64]), False))
+            elif hk == "square": holes.append([(cx - r, cy - r), (cx - r, cy + r), (cx + r, cy + r), (cx + r, cy - r)])
+            else: holes.append(circle(cx, cy, r, 3, False))
+    ring = lambda pts: "(" + ",".join("%.17g %.17g" % T(p) for p in pts + [pts[0]]) + ")"
+    s = {"domain": {"wkt": "POLYGON(" + ",".join([ring(outer)] + [ring(h) for h in holes]) + ")"}}
+    smin = sc * R.uniform(0.6, 1.4)
+    smax = smin * R.choice([1, 1.2, 2, 3, 5])
+    shapes = []
+    for _ in range(R.randint(1, 3)):
+        t = R.choice(["regular", "regular", "random_convex", "ellipse", "superellipse", "rectangle"])
+        if t == "regular":
+            k = R.randint(3, 12)
+            sh = {"type": "regular", "vertices": k}
+            if R.random() < 0.3: sh["jitter"] = R.uniform(0, min(10, 170 / k))
+        elif t == "random_convex": sh = {"type": "random_convex", "min_vertices": 3, "max_vertices": R.randint(4, 10)}
+        elif t == "ellipse": sh = {"type": "ellipse", "aspect": R.uniform(1.1, 3), "vertices": R.choice([12, 24])}
+        elif t == "superellipse": sh = {"type": "superellipse", "aspect": R.uniform(1, 2), "m": R.uniform(2.5, 6), "vertices": 24}
+        else: sh = {"type": "rectangle", "aspect": R.uniform(1, 4)}
+        sh["fraction"] = R.uniform(0.2, 1)
+        shapes.append(sh)
+    s["particles"] = {"shapes": shapes, "size": {"distribution": "uniform", "min": smin, "max": smax},
+                      "rotation": {"distribution": "uniform", "min": 0, "max": 360}}
+    s["method"] = R.choice(["closed", "closed", "open", "open", "gravity", "density"])
+    s["kernel"] = R.choice(["filtered", "filtered", "filtered", "exact", "fast"])
+    if s["method"] in ("gravity", "density"):
+        a = R.uniform(-0.6, 0.6)
+        s["gravity"] = [math.sin(a), -math.cos(a)]
+        s["max_particles"] = 250 if s["method"] == "density" else 500
+    else:
+        s["max_particles"] = 1500
+    s["seed"] = R.randint(1, 10**6)
+    return s
+
+
+def main():
+    args = sys.argv[1:]
+    opt = {"--bin": "build/afpack", "--dir": "/tmp/afpack-stress"}
+    pos = []
+    while args:
+        a = args.pop(0)
+        if a in opt and args: opt[a] = args.pop(0)
+        else: pos.append(a)
+    if len(pos) != 2:
+        print(__doc__.strip().splitlines()[2].strip(), file=sys.stderr)
+        return 2
+    seed, count = int(pos[0]), int(pos[1])
+    R = random.Random(seed)
+    os.makedirs(opt["--dir"], exist_ok=True)
+    failed = 0
+    for i in range(count):
+        s = scene(R)
+        name = "s%d_%03d" % (seed, i)
+        path = os.path.join(opt["--dir"], name + ".json")
+        out = os.path.join(opt["--dir"], name)
+        with open(path, "w") as f: json.dump(s, f)
+        p = subprocess.run([opt["--bin"], "pack", path, "--out", out, "--quiet"], capture_output=True, text=True, timeout=300)
+        try:
+            r = json.load(open(os.path.join(out, "report.json")))
+        except Exception:
+            print("FAIL %s rc=%d %s/%s no report: %s" % (name, p.returncode, s["method"], s["kernel"], p.stderr.strip()[-200:]))
+            failed += 1
+            continue
+        bad = (s["kernel"] != "fast" and not r["certified"]) or not (0 < r["density"] < 1) or \
+              (s["method"] in ("closed", "open") and r.get("room_left") and r["particles"] < s["max_particles"])
+        failed += bad
+        print("%s%s rc=%d %s/%s particles=%d density=%.3f certified=%s room_left=%s time=%.2f" % (
+            "FAIL " if bad else "", name, p.returncode, s["method"], s["kernel"], r["particles"], r["density"],
+            r["certified"], r.get("room_left"), r["time_s"]))
+    print("%d scenes, %d failed" % (count, failed))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
