@@ -5,7 +5,9 @@
 // alternating pairs (the machine's drift hits both alike), with the scenes' own method
 // and kernel (both `fast`). Printed: each run's packing time per particle
 // (Packing::stats.time_s, as report.json's time_s), then the best and median of each
-// scene, the ratio of the medians, and the median of the pairwise ratios; and the exact
+// scene (with the median time of the room search left to the packer's thread at the end:
+// what the completeness pass's background rounds did not reach), the ratio of the
+// medians, and the median of the pairwise ratios; and the exact
 // verification of each scene's packing (the fast kernel leaves rounding overlaps of
 // about 1e-12, see the accuracy table in the README). --room-at-end: the completeness
 // pass's room search all at the end instead of behind the front on the idle core
@@ -46,7 +48,7 @@ int main(int argc, char** argv) {
   try {
     Scene scenes[2] = {load_scene(holes_path), load_scene(box_path)};
     for (Scene& sc : scenes) sc.params.room_behind = !room_at_end;
-    std::vector<double> us[2], ratio;
+    std::vector<double> us[2], ratio, tail[2];  // tail: the room search left to the packer's thread (ms)
     long particles[2] = {0, 0};
     Verify_report verified[2];
     std::printf("| pair | %s (us/particle) | %s (us/particle) | ratio |\n|---|---|---|---|\n", holes_path.c_str(),
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
         particles[k] = static_cast<long>(p.particles.count());
         t[k] = 1e6 * p.stats.time_s / std::max<long>(1, particles[k]);
         us[k].push_back(t[k]);
+        tail[k].push_back(1e3 * p.stats.room_time_s);
         if (r == 0) verified[k] = verify_packing(scenes[k].domain, p.particles.verts, p.particles.first);
       }
       ratio.push_back(t[0] / t[1]);
@@ -65,10 +68,12 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     const double m0 = median(us[0]), m1 = median(us[1]);
-    std::printf("\n%s: %ld particles, best %.2f, median %.2f us/particle\n", holes_path.c_str(), particles[0],
-                *std::min_element(us[0].begin(), us[0].end()), m0);
-    std::printf("%s: %ld particles, best %.2f, median %.2f us/particle\n", box_path.c_str(), particles[1],
-                *std::min_element(us[1].begin(), us[1].end()), m1);
+    std::printf("\n%s: %ld particles, best %.2f, median %.2f us/particle (room search on the packer's thread: "
+                "median %.2f ms)\n",
+                holes_path.c_str(), particles[0], *std::min_element(us[0].begin(), us[0].end()), m0, median(tail[0]));
+    std::printf("%s: %ld particles, best %.2f, median %.2f us/particle (room search on the packer's thread: "
+                "median %.2f ms)\n",
+                box_path.c_str(), particles[1], *std::min_element(us[1].begin(), us[1].end()), m1, median(tail[1]));
     for (int k = 0; k < 2; ++k)
       std::printf("%s, exact verification: %s (%ld overlapping pairs, max penetration %.2g)\n", scenes[k].path.c_str(),
                   verified[k].certified() ? "certified" : "NOT certified", verified[k].overlapping_pairs,
