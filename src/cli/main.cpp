@@ -390,14 +390,37 @@ int cmd_pack(int argc, char** argv) {
     throw Input_error(sc.path + ": --time-limit reached after " + std::to_string(pk.stats.time_s) +
                       " s, before the first particle was placed (allow more time)");
   if (pk.particles.count() == 0) {
-    // With no particles the largest empty disc is the domain's inradius.
-    char msg[512];
-    std::snprintf(msg, sizeof msg,
-                  "%s: no particle fits in the domain: its inradius is %.6g, the smallest particle's inradius is "
-                  "%.6g and its circumradius %.6g (particles.size or the domain must change)",
-                  sc.path.c_str(), vr.led_radius, smallest_inradius(sc.params.particles),
-                  smallest_circumradius(sc.params.particles));
-    throw Input_error(msg);
+    // With no particles the largest empty disc is the domain's inradius. The smallest
+    // inradius is known only for fixed shapes (random and jittered ones are drawn anew).
+    const double rin = smallest_inradius(sc.params.particles), rout = smallest_circumradius(sc.params.particles);
+    char sizes[160];
+    if (std::isfinite(rin))
+      std::snprintf(sizes, sizeof sizes, "the smallest particle's inradius is %.6g and its circumradius %.6g", rin, rout);
+    else
+      std::snprintf(sizes, sizeof sizes, "the smallest particle's circumradius is %.6g", rout);
+    std::string msg = sc.path + ": ";
+    char part[512];
+    if (sc.params.method == "gravity" || sc.params.method == "density") {
+      // The front forms are complete (a particle that fits anywhere is placed); Torres's
+      // heuristics try each polygon of their list once, so a list whose few polygons are
+      // all too large for the domain (or for their layers) places none.
+      std::string heights;
+      for (const auto& L : sc.params.layers) {
+        char h[32];
+        std::snprintf(h, sizeof h, "%.6g", L.height);
+        heights += (heights.empty() ? "" : ", ") + std::string(h);
+      }
+      std::snprintf(part, sizeof part,
+                    "the %s heuristic placed none of the %ld polygon%s of its list (each is tried once, and none fits%s): "
+                    "the domain's inradius is %.6g, %s (smaller particles, a larger domain%s or list_area)",
+                    sc.params.method.c_str(), pk.stats.list_polygons, pk.stats.list_polygons == 1 ? "" : "s",
+                    heights.empty() ? "" : (" within its layer; the layers' heights are " + heights).c_str(),
+                    vr.led_radius, sizes, heights.empty() ? "" : ", taller layers");
+    } else {
+      std::snprintf(part, sizeof part, "no particle fits in the domain: its inradius is %.6g, %s (particles.size or the domain must change)",
+                    vr.led_radius, sizes);
+    }
+    throw Input_error(msg + part);
   }
   const std::string& dom_wkt = run.domain_wkt;
   const Boundary_gap bg = boundary_gap(sc.domain, pk.particles);

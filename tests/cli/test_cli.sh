@@ -41,6 +41,13 @@ cat > "$tmp/nofit.json" <<'JSON'
 JSON
 check no-fit 2 "its inradius is 0.5, the smallest particle's inradius is 1.73" "$bin" pack "$tmp/nofit.json" --out "$tmp/nofit"
 [ ! -e "$tmp/nofit" ] || { echo "FAIL: no-fit wrote $tmp/nofit"; fail=1; }
+# A heuristic whose list (one polygon: its area passes the domain's) fits nowhere, while
+# smaller particles of the distribution would: exit 2 saying so, not "no particle fits".
+cat > "$tmp/hnofit.json" <<'JSON'
+{"domain": {"type": "circle", "radius": 5, "vertices": 32}, "method": "gravity", "particles": {"shapes": [{"type": "regular", "vertices": 6, "fraction": 1, "size": {"fixed": 20}}, {"type": "regular", "vertices": 6, "fraction": 1e-6, "size": {"fixed": 0.5}}]}}
+JSON
+check heuristic-no-fit 2 "the gravity heuristic placed none of the 1 polygon of its list" "$bin" pack "$tmp/hnofit.json" --out "$tmp/hnofit"
+[ ! -e "$tmp/hnofit" ] || { echo "FAIL: heuristic-no-fit wrote $tmp/hnofit"; fail=1; }
 # verify reports the largest empty disc.
 check verify-led 0 '"largest_empty_disc": {"radius": ' "$bin" verify --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt"
 # The pipeline runs only what is asked: a plain scene has the stages pack and verify only.
