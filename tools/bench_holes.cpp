@@ -68,12 +68,12 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
     const double m0 = median(us[0]), m1 = median(us[1]);
-    std::printf("\n%s: %ld particles, best %.2f, median %.2f us/particle (room search on the packer's thread: "
-                "median %.2f ms)\n",
-                holes_path.c_str(), particles[0], *std::min_element(us[0].begin(), us[0].end()), m0, median(tail[0]));
-    std::printf("%s: %ld particles, best %.2f, median %.2f us/particle (room search on the packer's thread: "
-                "median %.2f ms)\n",
-                box_path.c_str(), particles[1], *std::min_element(us[1].begin(), us[1].end()), m1, median(tail[1]));
+    std::printf("\n");
+    for (int k = 0; k < 2; ++k)
+      std::printf("%s: %ld particles, best %.2f, median %.2f us/particle (room search on the packer's thread: "
+                  "median %.2f ms)\n",
+                  (k ? box_path : holes_path).c_str(), particles[k], *std::min_element(us[k].begin(), us[k].end()),
+                  median(us[k]), median(tail[k]));
     for (int k = 0; k < 2; ++k)
       std::printf("%s, exact verification: %s (%ld overlapping pairs, max penetration %.2g)\n", scenes[k].path.c_str(),
                   verified[k].certified() ? "certified" : "NOT certified", verified[k].overlapping_pairs,

@@ -160,6 +160,9 @@ void Domain::validate(const std::string& src) {
   if (!(area() > 0)) throw Input_error(src + ": domain has zero area");
 }
 
+// A ring's signed area (CCW positive): polygon_area, about its first vertex.
+static double ring_area(const Ring& r) { return polygon_area({r.data(), static_cast<int>(r.size())}); }
+
 std::vector<Boundary_segment> Domain::segments() const {
   std::vector<Boundary_segment> s;
   std::size_t total = 0;
@@ -178,7 +181,6 @@ std::vector<Boundary_segment> Domain::segments() const {
 }
 
 double Domain::area() const {
-  auto ring_area = [](const Ring& r) { return polygon_area({r.data(), static_cast<int>(r.size())}); };
   double a = 0;
   for (const Region& g : regions) {
     a += ring_area(g.outer);
@@ -225,7 +227,6 @@ double band_area(const Domain& d, Vec2 g, double lo, double hi) {
     }
     return out;
   };
-  auto ring_area = [](const Ring& r) { return polygon_area({r.data(), static_cast<int>(r.size())}); };
   double a = 0;
   for (const Region& rg : d.regions) {
     a += ring_area(clip(clip(rg.outer, lo, 1), hi, -1));

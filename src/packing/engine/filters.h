@@ -48,13 +48,6 @@ inline bool box_apart(Vec2 lo, Vec2 hi, Vec2 p, Vec2 q, double margin = 0) {
          std::max(p.y, q.y) <= lo.y - margin || std::min(p.y, q.y) >= hi.y + margin;
 }
 
-/// Polygon a's and segment pq's bounding boxes meet at most on their boundaries.
-inline bool boxes_apart(Poly_view a, Vec2 p, Vec2 q) {
-  Vec2 lo, hi;
-  bounding_box(a, lo, hi);
-  return box_apart(lo, hi, p, q);
-}
-
 /// The orientation of p relative to the line s -> s + d, proven in double with the
 /// static error bound of Shewchuk's orient2d (3 eps + 16 eps^2; DBL_MIN for underflow):
 /// +1 strictly left, -1 strictly right, 0 not proven either way.

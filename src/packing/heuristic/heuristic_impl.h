@@ -164,13 +164,13 @@ class Heuristic_packer : Placement_engine<K> {
   void mark_dirty_near(Vec2 c, double r);
   // Density's retirement test of particle sid (see place_one): due, and if so, the next
   // one is scheduled.
-  static constexpr long space_test_period = 8;
-  std::vector<long> m_space_next;   // per particle: the polygon from which its next test is due
-  std::vector<double> m_space_amin;  // per particle: m_area_min at its last test
-  long m_polygon = 0;                // the list entries tried so far
+  // Polygons are counted by m_stamp (one per list entry tried).
+  static constexpr unsigned space_test_period = 8;
+  std::vector<unsigned> m_space_next;  // per particle: the polygon from which its next test is due
+  std::vector<double> m_space_amin;    // per particle: m_area_min at its last test
   bool space_test_due(int sid) {
-    if (m_polygon < m_space_next[sid] && m_space_amin[sid] == m_area_min) return false;
-    m_space_next[sid] = m_polygon + space_test_period;
+    if (m_stamp < m_space_next[sid] && m_space_amin[sid] == m_area_min) return false;
+    m_space_next[sid] = m_stamp + space_test_period;
     m_space_amin[sid] = m_area_min;
     return true;
   }
@@ -427,7 +427,6 @@ void Heuristic_packer<K>::mark_visited(int sid) {
 template <class K>
 bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   ++m_stamp;
-  ++m_polygon;
   m_visited_cells.clear();
   m_vnodes.clear();
   m_pool_used = 0;
@@ -557,8 +556,10 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   for (const Vec2& v : m_tmp) lowest = std::min(lowest, height(v));
   m_pactive.push_back(1);
   m_active.insert(id, ps.center[id]);
-  m_space_next.push_back(0);
-  m_space_amin.push_back(-1);
+  if (m_density) {
+    m_space_next.push_back(0);
+    m_space_amin.push_back(-1);
+  }
   m_visited.push_back(0);
   for (Tier& t : m_tiers) {
     t.pkey.push_back(lowest - m_reach - m_tie);
