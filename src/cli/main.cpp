@@ -473,6 +473,7 @@ int cmd_pack(int argc, char** argv) {
                       {"discarded", st.discarded}, {"efficiency", parea / container},
                       {"container_area", container}, {"candidates_validated", st.attempts},
                       {"sources_visited", st.sources_visited}, {"pairs_evaluated", st.pairs_evaluated},
+                      {"pairs_without_room", st.pairs_without_room}, {"pair_room_tests", st.pair_room_tests},
                       {"sources_retired", st.deactivated},
                       {"room_tests", st.room_sweeps}, {"room_reused", st.room_reuses},
                       {"key_tiers", st.key_tiers}};

@@ -375,8 +375,20 @@ bool Room_witness::holds(const Clearance_field& f, double threshold) const {
            threshold);
 }
 
+namespace {
+// The square of centre p and half side h lies wholly beyond reach of n (distance is
+// 1-Lipschitz; a relative margin for rounding).
+bool beyond(const Room_near& n, Vec2 p, double h) {
+  // The disc around the polygon first: most cells are decided by it alone.
+  const double dc = norm(p - n.centre), hd = h * std::sqrt(2.0), lim = n.reach * (1 + 1e-12);
+  if (dc - n.radius - hd > lim) return true;
+  return dc + hd > lim && signed_polygon_distance(p, n.poly) - hd > lim;
+}
+}  // namespace
+
 double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
-                   long* evaluations, Room_witness* witness, double known_floor, const Room_near* near) {
+                   long* evaluations, Room_witness* witness, double known_floor, const Room_near* near,
+                   const Room_near* near2) {
   const double spread = std::fabs(down.x) + std::fabs(down.y);
   auto low = [&](const Cell& c) { return -dot(c.c, down) - c.half * spread; };
   auto later = [](const Cell& a, const Cell& b) {  // min-heap on the lowest corner
@@ -441,13 +453,7 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
     for (int k = 0; k < 4; ++k) {
       const Vec2 p = child_centre(cell.c, cell.half, k);
       if (-dot(p, down) + h * spread < known_floor) continue;  // wholly below: pruned before
-      // Wholly beyond reach of `near` (distance is 1-Lipschitz; a relative margin for rounding).
-      if (near) {
-        // The disc around the polygon first: most cells are decided by it alone.
-        const double dc = norm(p - near->centre), hd = h * std::sqrt(2.0), lim = near->reach * (1 + 1e-12);
-        if (dc - near->radius - hd > lim) continue;
-        if (dc + hd > lim && signed_polygon_distance(p, near->poly) - hd > lim) continue;
-      }
+      if ((near && beyond(*near, p, h)) || (near2 && beyond(*near2, p, h))) continue;
       kids[nk] = Cell{p, h, NAN, NAN, cell.j};  // the parent's nearest particle: the child's hint
       kids[nk].pending = true;
       kids[nk].key = low(kids[nk]);

@@ -101,6 +101,10 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneInABox) {
       const Packing pk = pack(s.domain, s.params);
       ASSERT_GT(pk.particles.count(), 12u) << method;
       EXPECT_GT(pk.stats.discarded, 0) << "the list (area = the box's) should not all fit";
+      // Density skips the pairs without room near both sources: the oracle covers that.
+      if (std::string(method) == "density") {
+        EXPECT_GT(pk.stats.pairs_without_room, 0);
+      }
       check_against_oracle(s, pk);
       EXPECT_TRUE(certified(s, pk)) << method;
     }

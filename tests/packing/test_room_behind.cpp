@@ -374,3 +374,56 @@ TEST(RoomSearch, LowestRoomNearASourceBoundsTheRoomWithinReach) {
   EXPECT_GT(tighter, cases / 10);  // the restriction did raise floors
   std::printf("room floors near a source: %ld of %ld raised, %ld sample points with room\n", tighter, cases, samples);
 }
+
+// The same restricted to the points within reach of two sources (the density
+// heuristic's dead pairs: heuristic_impl.h, pair_has_room). The floor is a lower bound of
+// the height of every sample point within reach of both that has room, so a pair with
+// no floor at all has no such point.
+// Pairs: every particle of the packing's first 60 % with each later neighbour whose
+// centre is within 2 R + both radii, searched over the first half.
+TEST(RoomSearch, LowestRoomNearTwoSourcesBoundsTheRoomWithinReachOfBoth) {
+  const Floor_setting fs;
+  const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
+  const std::size_t m = ps.count() / 2, sources = ps.count() * 3 / 5;
+  ASSERT_GT(m, 30u);
+  Clearance_field f(loc, 2 * R);
+  f.update(prefix(ps, m));
+  const Vec2 down = s.params.gravity;
+  long samples = 0, pairs = 0, dead = 0, dead_but_not_alone = 0;
+  auto near_of = [&](std::size_t i) {
+    Room_near n;
+    n.reach = R, n.poly = ps.poly(i), n.centre = ps.center[i], n.radius = ps.radius[i];
+    return n;
+  };
+  for (std::size_t i = 0; i < sources; i += 3)
+    for (std::size_t j = i + 1; j < sources; ++j) {
+      if (norm(ps.center[i] - ps.center[j]) > 2 * R + ps.radius[i] + ps.radius[j]) continue;
+      const Room_near a = near_of(i), b = near_of(j);
+      Vec2 lo_a, hi_a, lo_b, hi_b;
+      box_around(a.poly, R, lo_a, hi_a);
+      box_around(b.poly, R, lo_b, hi_b);
+      const Vec2 lo{std::max(lo_a.x, lo_b.x), std::max(lo_a.y, lo_b.y)}, hi{std::min(hi_a.x, hi_b.x), std::min(hi_a.y, hi_b.y)};
+      if (!(lo.x <= hi.x && lo.y <= hi.y)) continue;
+      const double fa = lowest_room(f, threshold, lo_a, hi_a, down, resolution, nullptr, nullptr, -HUGE_VAL, &a);
+      const double fb = lowest_room(f, threshold, lo_b, hi_b, down, resolution, nullptr, nullptr, -HUGE_VAL, &b);
+      const double fab = lowest_room(f, threshold, lo, hi, down, resolution, nullptr, nullptr, -HUGE_VAL, &a, &b);
+      ++pairs;
+      if (fab == HUGE_VAL) {
+        ++dead;
+        if (fa < HUGE_VAL && fb < HUGE_VAL) ++dead_but_not_alone;
+      }
+      const double step = 0.25;
+      for (double x = lo.x; x <= hi.x; x += step)
+        for (double y = lo.y; y <= hi.y; y += step) {
+          const Vec2 q{x, y};
+          if (distance_to(q, a.poly) > R || distance_to(q, b.poly) > R || f.eval(q) < threshold) continue;
+          ++samples;
+          EXPECT_GE(-dot(q, down), fab) << "pair " << i << ", " << j << " at " << x << ", " << y;
+        }
+    }
+  EXPECT_GT(samples, 1000);
+  EXPECT_GT(dead, pairs / 10);
+  EXPECT_GT(dead_but_not_alone, 0) << "some pair should be dead where both sources have room of their own";
+  std::printf("room near two sources: %ld pairs, %ld without room (%ld of them with room near each alone), %ld sample points\n",
+              pairs, dead, dead_but_not_alone, samples);
+}

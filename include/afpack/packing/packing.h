@@ -116,6 +116,8 @@ struct Pack_stats {
   long list_polygons = 0;       ///< heuristics: polygons in the list(s)
   long discarded = 0;           ///< heuristics: polygons with no valid candidate
   long pairs_evaluated = 0;     ///< heuristics: source pairs whose loci were intersected
+  long pairs_without_room = 0;  ///< heuristics: pairs not intersected, no room near both sources
+  long pair_room_tests = 0;     ///< heuristics: room searches of pairs (their evaluations in room_evaluations)
   long deactivated = 0;         ///< heuristics: sources retired (no room near them)
   long sources_visited = 0;     ///< heuristics: sources whose pairs were evaluated
   long key_tiers = 0;           ///< gravity: tiers of source keys, by the clearance their room floors ask for

@@ -146,7 +146,8 @@ int room_block_level(const Clearance_field& g, double threshold);
 /// it), so it still is: cells wholly below it are skipped unevaluated, with the same
 /// result.
 /// `near` (optional): only points within `reach` of this convex polygon (or segment,
-/// two vertices) count; cells wholly farther are pruned before g is evaluated.
+/// two vertices) count; cells wholly farther are pruned before g is evaluated. `near2`
+/// (optional, with `near`): only points within reach of both count.
 struct Room_near {
   Poly_view poly;
   double reach = HUGE_VAL;
@@ -160,6 +161,7 @@ struct Room_witness {
 };
 double lowest_room(const Clearance_field& g, double threshold, Vec2 lo, Vec2 hi, Vec2 down, double resolution,
                    long* evaluations = nullptr, Room_witness* witness = nullptr,
-                   double known_floor = -HUGE_VAL, const Room_near* near = nullptr);
+                   double known_floor = -HUGE_VAL, const Room_near* near = nullptr,
+                   const Room_near* near2 = nullptr);
 
 }  // namespace afpack

@@ -123,6 +123,26 @@ class Heuristic_packer : Placement_engine<K> {
   const std::vector<P>& locus(int el, const Candidate& cand);
   /// The pair (el_a, el_b), once per polygon: its touching points go to the heap.
   void evaluate(int el_a, int el_b, Polygon_entry& q);
+  // A pair's room: the points within R_max of both sources whose clearance is at least the
+  // smallest inradius to come (lowest_room with both as Room_near). A valid polygon
+  // touching both has its centroid there, so a pair without any is dead for every polygon
+  // still to come (clearance only falls, the inradius to come only rises) and its
+  // candidates are never computed: in density most pairs of a source's neighbourhood are
+  // (the spaces between them filled), and each would be intersected once per polygon.
+  // A live pair is tested again once a particle was placed near either source since, or
+  // the threshold changed, unless its witness cell still holds.
+  struct Pair_room {
+    Room_witness cell;
+    double threshold = -1;  // of the last test
+    unsigned tested = 0;    // the m_stamp of the last test (0: none)
+    bool dead = false;
+    bool fruitful = true;   // its last evaluation had an unblocked candidate: no test due
+  };
+  Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
+  std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
+  bool pair_has_room(int el_a, int el_b, Pair_room& m);
+  /// Room_near of source element el (a particle, or a whole wall segment) with reach r.
+  Room_near near_of(int el, double r) const;
   /// Validates the heap's points below `bound` in height order (every point not yet in
   /// the heap is at or above it).
   void settle(double bound, Polygon_entry& q);
@@ -253,6 +273,15 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   const std::uint64_t ka = static_cast<std::uint32_t>(std::min(el_a, el_b)),
                       kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
   if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
+  Pair_room* pr = nullptr;
+  if (m_density) {
+    pr = m_pair_room.insert(ka << 32 | kb).first;
+    if (!pair_has_room(el_a, el_b, *pr)) {
+      ++m_out.stats.pairs_without_room;
+      return;
+    }
+    pr->fruitful = false;
+  }
   ++m_out.stats.pairs_evaluated;
   const auto& la = locus(el_a, q.cand);
   const auto& lb = locus(el_b, q.cand);
@@ -278,10 +307,48 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
       instance(q.cand, c, m_tmp);
       const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
       if (blocked(v, c, q.cand.radius, el_a, el_b)) continue;
+      pr->fruitful = true;
       score = density_score(v, el_a, el_b);
     }
     m_heap.push({score, h, across(c), m_seq++, c, el_a, el_b});
   }
+}
+
+template <class K>
+Room_near Heuristic_packer<K>::near_of(int el, double r) const {
+  if (el >= 0) {
+    const auto& ps = m_out.particles;
+    return {ps.poly(el), r, ps.center[el], ps.radius[el]};
+  }
+  const auto& w = m_seg_pts[wall_of(el)];
+  return {{w.data(), 2}, r, 0.5 * (w[0] + w[1]), 0.5 * norm(w[1] - w[0]) * (1 + 1e-12)};
+}
+
+template <class K>
+bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m) {
+  const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);  // as room_floor's
+  if (m.dead && threshold >= m.threshold) return false;
+  if (m.fruitful) return true;
+  auto near_stamp = [&](int el) { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; };
+  if (m.tested > near_stamp(el_a) && m.tested > near_stamp(el_b) && m.threshold == threshold) return true;
+  const auto& ps = m_out.particles;
+  m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
+  m.tested = m_stamp;
+  m.threshold = threshold;
+  if (m.cell.holds(*m_field, threshold)) return true;
+  const double r = m_reach * (1 + 1e-9);
+  const Room_near na = near_of(el_a, r), nb = near_of(el_b, r);
+  Vec2 lo_a, hi_a, lo_b, hi_b;
+  bounding_box(na.poly, lo_a, hi_a);
+  bounding_box(nb.poly, lo_b, hi_b);
+  const Vec2 lo{std::max(lo_a.x, lo_b.x) - r, std::max(lo_a.y, lo_b.y) - r},
+      hi{std::min(hi_a.x, hi_b.x) + r, std::min(hi_a.y, hi_b.y) + r};
+  ++m_out.stats.pair_room_tests;
+  m.dead = !(lo.x <= hi.x && lo.y <= hi.y) ||
+           lowest_room(*m_field, threshold, lo, hi, m_p.gravity, tol::room_floor_resolution * m_inradius_min,
+                       &m_out.stats.room_evaluations, &m.cell, -HUGE_VAL, &na, &nb) == HUGE_VAL;
+  if (m.dead) m.cell = {};
+  return !m.dead;
 }
 
 template <class K>
@@ -352,12 +419,14 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
   m_active.query(c, reach + m_rmax, [&](int j) {
     if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j]) {
       for (Tier& t : m_tiers) t.pdirty[j] = 1;
+      m_near_stamp_p[j] = m_stamp;
       if (m_density) m_space_next[j] = 0;
     }
   });
   // Chunks: those of the segments near the new particle, within reach along them.
   near_segments(c, reach, m_near);
   for (int s : m_near) {
+    m_near_stamp_s[s] = m_stamp;
     const int k0 = m_seg_chunk[s], n = m_seg_chunk[s + 1] - k0;
     const Vec2 a = m_segs[s].a, t = m_segs[s].b - a;
     const double len = norm(t), u = dot(c - a, t) / len, w = reach + len / n;
@@ -561,6 +630,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     m_space_amin.push_back(-1);
   }
   m_visited.push_back(0);
+  m_near_stamp_p.push_back(0);
   for (Tier& t : m_tiers) {
     t.pkey.push_back(lowest - m_reach - m_tie);
     t.pdirty.push_back(1);
@@ -588,6 +658,7 @@ Packing Heuristic_packer<K>::run() {
   double rmax = 0;
   for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
   m_seg_active.assign(m_segs.size(), 0);
+  m_near_stamp_s.assign(m_segs.size(), 0);
   m_tiers.assign(1, Tier{});
   m_tier = 0;
   for (std::size_t s = 0; s < m_segs.size(); ++s) {

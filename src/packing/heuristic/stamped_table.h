@@ -1,6 +1,7 @@
 // A hash table on 64-bit keys (open addressing, linear probing) that a new stamp
 // empties in O(1). The heuristics' per-polygon sets: about a hundred entries each,
-// filled and emptied once per polygon of the list.
+// filled and emptied once per polygon of the list; and, never emptied, density's room
+// memo of every source pair met.
 #pragma once
 #include <cstddef>
 #include <cstdint>
