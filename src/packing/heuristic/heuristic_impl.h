@@ -123,14 +123,16 @@ class Heuristic_packer : Placement_engine<K> {
   const std::vector<P>& locus(int el, const Candidate& cand);
   /// The pair (el_a, el_b), once per polygon: its touching points go to the heap.
   void evaluate(int el_a, int el_b, Polygon_entry& q);
-  // A pair's room: the points within R_max of both sources whose clearance is at least the
-  // smallest inradius to come (lowest_room with both as Room_near). A valid polygon
-  // touching both has its centroid there, so a pair without any is dead for every polygon
-  // still to come (clearance only falls, the inradius to come only rises) and its
-  // candidates are never computed: in density most pairs of a source's neighbourhood are
-  // (the spaces between them filled), and each would be intersected once per polygon.
-  // A live pair is tested again once a particle was placed near either source since, or
-  // the threshold changed, unless its witness cell still holds.
+  // Density: a pair's room, the points within R_max of both sources whose clearance is at
+  // least the smallest inradius to come (lowest_room with both as Room_near). A valid
+  // polygon touching both has its centroid there, so a pair without any is dead for every
+  // polygon still to come (clearance only falls, the inradius to come only rises) and is
+  // never intersected again: density meets every pair of every active source once per
+  // polygon, and about half of them are dead (10^3 pentagons: 48 %). A pair is tested
+  // only after an evaluation without an unblocked candidate, then again once a particle
+  // was placed near either source or the threshold changed, unless its witness cell
+  // still holds. (Gravity meets a pair once per polygon within a height band only: the
+  // tests cost it more than they save.)
   struct Pair_room {
     Room_witness cell;
     double threshold = -1;  // of the last test
