@@ -390,9 +390,9 @@ TEST(RoomSearch, LowestRoomNearTwoSourcesBoundsTheRoomWithinReachOfBoth) {
   f.update(prefix(ps, m));
   const Vec2 down = s.params.gravity;
   long samples = 0, pairs = 0, dead = 0, dead_but_not_alone = 0;
-  auto near_of = [&](std::size_t i) {
+  auto near_of = [&fs](std::size_t i) {  // fs, not its bindings: C++17 lambdas cannot capture those
     Room_near n;
-    n.reach = R, n.poly = ps.poly(i), n.centre = ps.center[i], n.radius = ps.radius[i];
+    n.reach = fs.R, n.poly = fs.ps.poly(i), n.centre = fs.ps.center[i], n.radius = fs.ps.radius[i];
     return n;
   };
   for (std::size_t i = 0; i < sources; i += 3)
