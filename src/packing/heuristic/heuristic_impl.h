@@ -143,6 +143,11 @@ class Heuristic_packer : Placement_engine<K> {
   Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
   bool pair_has_room(int el_a, int el_b, Pair_room& m);
+  /// The clearance field over every particle placed so far (before a room search).
+  void update_field() {
+    const auto& ps = m_out.particles;
+    m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
+  }
   /// Room_near of source element el (a particle, or a whole wall segment) with reach r.
   Room_near near_of(int el, double r) const;
   /// Validates the heap's points below `bound` in height order (every point not yet in
@@ -333,8 +338,7 @@ bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m) {
   if (m.fruitful) return true;
   auto near_stamp = [&](int el) { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; };
   if (m.tested > near_stamp(el_a) && m.tested > near_stamp(el_b) && m.threshold == threshold) return true;
-  const auto& ps = m_out.particles;
-  m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
+  update_field();
   m.tested = m_stamp;
   m.threshold = threshold;
   if (m.cell.holds(*m_field, threshold)) return true;
@@ -442,8 +446,7 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
 
 template <class K>
 double Heuristic_packer<K>::room_floor(int sid) {
-  const auto& ps = m_out.particles;
-  m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
+  update_field();
   // A polygon touching the source has its centroid within its circumradius of it: the
   // room counts only there (Room_near), not in the whole box around it. Gravity only:
   // density visits every source whatever its key, and a different key changes the order
@@ -453,8 +456,7 @@ double Heuristic_packer<K>::room_floor(int sid) {
   Room_near near{{}, r, {}, 0};
   Vec2 wall[2];
   if (sid >= 0) {
-    near.poly = ps.poly(sid);
-    near.centre = ps.center[sid], near.radius = ps.radius[sid];
+    near = near_of(sid, r);
   } else {
     wall[0] = m_chunks[-1 - sid].a, wall[1] = m_chunks[-1 - sid].b;
     near.poly = {wall, 2};
