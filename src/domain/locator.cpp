@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace afpack {
 
@@ -25,16 +26,30 @@ Domain_locator::Domain_locator(const Domain& d, double h) : m_dom(d), m_segs(d.s
   m_centre.assign(static_cast<std::size_t>(ci.cells()), 0);
   // Each row: from a point left of the bounding box (outside), centre to centre; the
   // connector between two centres lies in their two cells, so only their segments can
-  // cross it. A degenerate connector (through a vertex, along a segment) falls back to
-  // the exact global test for that centre.
+  // cross it. A degenerate connector (through a vertex, along a segment) is replaced by
+  // a detour through a point off the row's line, still in the two cells; if every
+  // detour is degenerate too, or the previous centre is on the boundary, the exact
+  // global test decides for that centre. (A row through the top vertices of a row of
+  // circular holes made 20 global tests of 19 200 segments each, most of the locator's
+  // construction time in the 300-hole domain.)
+  constexpr double detour[] = {0.3183, -0.2718, 0.1414, -0.4142};  // of the cell side, off the row
   for (int iy = 0; iy < ci.ny(); ++iy) {
     Vec2 u{m_lo.x - ci.side(), ci.centre(0, iy).y};
     int prev = -1;
     for (int ix = 0; ix < ci.nx(); ++ix) {
       const Vec2 v = ci.centre(ix, iy);
       const int cells[2] = {ci.cell(ix, iy), ix > 0 ? ci.cell(ix - 1, iy) : -1};
+      const int ncells = ix > 0 ? 2 : 1;
       bool degenerate = prev == 0;
-      const int n = degenerate ? 0 : crossings(u, v, cells, ix > 0 ? 2 : 1, degenerate);
+      int n = degenerate ? 0 : crossings(u, v, cells, ncells, degenerate);
+      for (std::size_t k = 0; prev != 0 && degenerate && k < std::size(detour); ++k) {
+        // Off the middle too: the cells' common side may be a wall (the bounding box's).
+        const Vec2 w{u.x + (0.5 + 0.29 * detour[k]) * (v.x - u.x), v.y + detour[k] * ci.side()};
+        degenerate = false;
+        n = crossings(u, w, cells, ncells, degenerate);
+        if (!degenerate) n += crossings(w, v, cells, ncells, degenerate);
+      }
+      m_global_centres += degenerate;
       const int here = degenerate ? domain_side(d, v) : (n % 2 ? -prev : prev);
       m_centre[static_cast<std::size_t>(cells[0])] = static_cast<std::int8_t>(here);
       prev = here;

@@ -146,6 +146,57 @@ TEST(DomainLocator, AgreesWithTheGlobalExactTest) {
   }
 }
 
+// Rows of cell centres through hole vertices (a row of circular holes' top vertices, as
+// in the 300-hole benchmark): the construction detours around them instead of taking the
+// global test, and agrees with it everywhere; a hole vertex exactly on a centre still
+// takes the global test (that centre is on the boundary).
+TEST(DomainLocator, DetoursAroundRowsThroughVertices) {
+  const double h = 2.4;
+  Domain box;
+  box.regions.push_back({{{0, 0}, {24, 0}, {24, 24}, {0, 24}}, {}});
+  const Domain_locator box_loc(box, h);
+  const Cell_index& ci = box_loc.grid().index();  // the cells depend on the bbox only
+  auto diamond = [&](Vec2 c, Vec2 half) { return Ring{{c.x, c.y - half.y}, {c.x - half.x, c.y}, {c.x, c.y + half.y}, {c.x + half.x, c.y}}; };
+  {
+    Domain d = box;
+    for (int k = 0; k < 3; ++k) {
+      // Left and right vertices on row 2 + 3k's centre line, between two centres; the top
+      // vertex on the centre line of the row above.
+      const Vec2 c{ci.centre(2 + 3 * k, 2 + 3 * k).x + 0.37 * h, ci.centre(0, 2 + 3 * k).y};
+      d.regions[0].holes.push_back(diamond(c, {1.1 * h, ci.centre(0, 3 + 3 * k).y - c.y}));
+    }
+    d.validate("test");
+    const Domain_locator loc(d, h);
+    EXPECT_EQ(loc.global_centres(), 0);
+    Rng rng(11);
+    for (int i = 0; i < 20000; ++i) {
+      const Vec2 q{-1 + 26 * rng.uniform01(), -1 + 26 * rng.uniform01()};
+      ASSERT_EQ(loc.side(q), domain_side(d, q)) << q.x << " " << q.y;
+    }
+    for (int iy = 0; iy < ci.ny(); ++iy)
+      for (int ix = 0; ix < ci.nx(); ++ix) {
+        const Vec2 q = ci.centre(ix, iy);
+        ASSERT_EQ(loc.side(q), domain_side(d, q)) << ix << " " << iy;
+      }
+    for (const Ring& r : d.regions[0].holes)
+      for (Vec2 p : r)
+        for (double dx : {-0.3, 0.0, 0.3}) ASSERT_EQ(loc.side(p + Vec2{dx, 0}), domain_side(d, p + Vec2{dx, 0}));
+  }
+  // A hole with a vertex exactly on a centre: that centre is on the boundary.
+  Domain d = box;
+  const Vec2 v = ci.centre(8, 2);
+  d.regions[0].holes.push_back({v, v + Vec2{1, -1}, v + Vec2{2, 0}, v + Vec2{1, 1}});
+  d.validate("test");
+  const Domain_locator loc(d, h);
+  EXPECT_GE(loc.global_centres(), 1);
+  EXPECT_EQ(loc.side(v), 0);
+  Rng rng(12);
+  for (int i = 0; i < 5000; ++i) {
+    const Vec2 q{-1 + 26 * rng.uniform01(), -1 + 26 * rng.uniform01()};
+    ASSERT_EQ(loc.side(q), domain_side(d, q)) << q.x << " " << q.y;
+  }
+}
+
 TEST(ParticleGrid, HashedAndDenseReportTheSameNeighbours) {
   Particle_grid dense, hashed;
   dense.init({0, 0}, {100, 100}, 1.0, 1 << 20);

@@ -28,6 +28,10 @@ class Domain_locator {
   const Domain& domain() const { return m_dom; }
   const std::vector<Boundary_segment>& segments() const { return m_segs; }
   const Segment_grid& grid() const { return m_grid; }
+  /// Cell centres whose side the construction had to take from the global test
+  /// (domain_side, O(E)): a centre on the boundary, or one every detour to it is
+  /// degenerate for.
+  int global_centres() const { return m_global_centres; }
 
  private:
   int crossings(Vec2 u, Vec2 v, const int* cells, int ncells, bool& degenerate) const;
@@ -37,6 +41,7 @@ class Domain_locator {
   std::vector<std::int8_t> m_centre;  // side of each cell centre (+1, -1; 0: on the boundary)
   Vec2 m_lo, m_hi;
   double m_diam = 0;
+  int m_global_centres = 0;
   mutable std::vector<unsigned> m_seen;  // per segment: dedupe across two cells
   mutable unsigned m_stamp = 0;
 };
