@@ -116,14 +116,24 @@ class Segment_grid {
  public:
   /// Segments are binned by their bounding boxes.
   void init(Vec2 lo, Vec2 hi, double h, const std::vector<std::pair<Vec2, Vec2>>& segs);
+  /// The cells meeting the box [c - r, c + r], as column and row ranges.
+  struct Cell_box {
+    int x0, x1, y0, y1;
+    bool operator==(const Cell_box& o) const { return x0 == o.x0 && x1 == o.x1 && y0 == o.y0 && y1 == o.y1; }
+  };
+  Cell_box cells(Vec2 c, double r) const {
+    return {m_index.cx(c.x - r), m_index.cx(c.x + r), m_index.cy(c.y - r), m_index.cy(c.y + r)};
+  }
   /// Calls f(segment index) for each segment binned in a cell meeting [c - r, c + r];
   /// a segment may be reported more than once.
   template <class F>
   void query(Vec2 c, double r, F&& f) const {
-    const int x0 = m_index.cx(c.x - r), x1 = m_index.cx(c.x + r);
-    const int y0 = m_index.cy(c.y - r), y1 = m_index.cy(c.y + r);
-    for (int iy = y0; iy <= y1; ++iy)
-      for (int ix = x0; ix <= x1; ++ix) {
+    query(cells(c, r), f);
+  }
+  template <class F>
+  void query(const Cell_box& b, F&& f) const {
+    for (int iy = b.y0; iy <= b.y1; ++iy)
+      for (int ix = b.x0; ix <= b.x1; ++ix) {
         const int k = m_index.cell(ix, iy);
         for (int i = m_start[k]; i < m_start[k + 1]; ++i) f(m_items[i]);
       }

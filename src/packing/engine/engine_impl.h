@@ -162,6 +162,9 @@ class Placement_engine {
   std::vector<Element> m_pd, m_pe;
   std::vector<Vec2> m_tmp;
   std::vector<int> m_segs_near, m_over, m_tiny;  // m_tiny: rounding overlaps to repair
+  std::vector<int> m_near_cache;                 // near_segments' last answer, for m_near_cells
+  Segment_grid::Cell_box m_near_cells{};
+  bool m_near_valid = false;
   std::vector<double> m_inradius;  // per particle: disc_radius about its reference point
   std::vector<int> m_tiny_walls;  // walls crossed by rounding only, to repair
   int m_last_outside = -1;        // the segment certify() last found crossed
