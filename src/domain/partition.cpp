@@ -13,6 +13,27 @@ namespace afpack {
 std::vector<Ring> convex_partition(const Ring& solid) {
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
   using Traits = CGAL::Partition_traits_2<K>;
+  // A ring whose turns all have one orientation is convex (validated rings are simple and
+  // have no collinear vertices): the common case, circular holes, decided without
+  // Polygon_2 (is_convex on a copy took about 50 000 instructions for a 64-gon: the 300
+  // holes' pieces cost 2 % of that packing). The ring as the general path returns it:
+  // counter-clockwise by Polygon_2::reverse_orientation (the first vertex kept).
+  const std::size_t n = solid.size();
+  if (n >= 3) {
+    CGAL::Orientation turn = CGAL::COLLINEAR;
+    bool convex = true;
+    for (std::size_t i = 0; i < n && convex; ++i) {
+      const Vec2 a = solid[i], b = solid[(i + 1) % n], c = solid[(i + 2) % n];
+      const CGAL::Orientation o = CGAL::orientation(K::Point_2(a.x, a.y), K::Point_2(b.x, b.y), K::Point_2(c.x, c.y));
+      convex = o != CGAL::COLLINEAR && (turn == CGAL::COLLINEAR || o == turn);
+      turn = o;
+    }
+    if (convex) {
+      Ring r = solid;
+      if (turn == CGAL::CLOCKWISE) std::reverse(r.begin() + 1, r.end());
+      return {r};
+    }
+  }
   Traits::Polygon_2 poly;
   for (Vec2 v : solid) poly.push_back(Traits::Point_2(v.x, v.y));
   // The orientation as Polygon_2::orientation() finds it (at the leftmost vertex), without
