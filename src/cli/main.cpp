@@ -448,7 +448,7 @@ int cmd_pack(int argc, char** argv) {
                        {"unit", "mean particle size (circumscribed radius)"}};
   const Pack_stats& st = pk.stats;
   r["stats"] = {{"attempts", st.attempts},           {"no_placement", st.no_placement},
-                {"boundary_fits", st.boundary_fits}, {"fit_placements", st.fit_placements}, {"boundary_rejects", st.boundary_rejects},
+                {"boundary_fits", st.boundary_fits}, {"fit_placements", st.fit_placements}, {"grows_excluded", st.grows_excluded}, {"boundary_rejects", st.boundary_rejects},
                 {"wall_placements", st.wall_placements},
                 {"front_updates", st.front_updates}, {"dead_segments", st.dead_segments},
                 {"rounding_repairs", st.rounding_repairs}, {"exact_handoffs", st.exact_handoffs},

@@ -40,13 +40,6 @@ bool compare_xy_smaller(const typename K::Point_2& a, const typename K::Point_2&
   return bool(K().compare_xy_2_object()(a, b) == CGAL::SMALLER);
 }
 
-inline Vec2 nearest_on_segment(Vec2 a, Vec2 b, Vec2 p) {
-  const Vec2 d = b - a;
-  const double l2 = norm2(d);
-  double t = l2 > 0 ? dot(p - a, d) / l2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return a + t * d;
-}
 
 // Edges a0a1 and b0b1 that are parallel and collinear to within 1e-12 of their length
 // (in double) and overlap: appends the overlap's end points, projected on a0a1. Exactly
@@ -192,11 +185,8 @@ template <class K, class Scratch>
 std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, Poly_view shape, Scratch& scratch,
                                             const std::function<bool(Vec2)>& admit) {
   using P = typename K::Point_2;
-  const bool dseg = d.kind == Element::Kind::segment, eseg = e.kind == Element::Kind::segment;
-  Vec2 rd = d.ref, re = e.ref;
-  if (dseg && !eseg) rd = detail::nearest_on_segment(d.poly[0], d.poly[1], re);
-  if (eseg && !dseg) re = detail::nearest_on_segment(e.poly[0], e.poly[1], rd);
-  const bool side_rule = !(dseg && eseg) && !(rd == re);
+  Vec2 rd, re;
+  const bool side_rule = front_line(d, e, rd, re);
   const P prd(rd.x, rd.y), pre(re.x, re.y);
   // Each locus from the cache of the last few if the same element and offsets made it
   // (the same points: merge_locus is deterministic), else built into the slot used least

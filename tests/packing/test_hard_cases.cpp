@@ -158,3 +158,31 @@ TEST(HardCaseFast, FailuresAreCountedAndShown) {
   RecordProperty("fast_overlapping_pairs", static_cast<int>(total_over));
   RecordProperty("fast_outside", static_cast<int>(total_out));
 }
+
+// Alg. 4's grow bound (Pack_params::grow_bound, fit_impl.h): a grow attempt it excludes
+// would have made exactly one placement, at lambda_u, that did not reach the line. So a
+// packing is the same with the bound or without, and the placements it saves are the
+// attempts it excluded. Scenes with fine curved holes, a curved non-convex hole, the
+// paper's horseshoe, and the 300 holes; both forms, the fast and filtered kernels.
+TEST(GrowBound, ChangesNoPackingAndSavesOnePlacementPerExcludedGrow) {
+  const std::string data = std::string(AFPACK_SOURCE_DIR) + "/data/";
+  long excluded = 0;
+  for (const char* f : {"hard/fine_holes.json", "hard/c_hole.json", "paper/ib_horseshoe.json", "bench_holes300.json"})
+    for (const char* method : {"closed", "open"})
+      for (Kernel_mode k : {Kernel_mode::fast, Kernel_mode::filtered}) {
+        Scene s = load_scene(data + f);
+        s.params.method = method;
+        s.params.kernel = k;
+        s.params.grow_bound = false;
+        const Packing every = pack(s.domain, s.params);
+        s.params.grow_bound = true;
+        const Packing bounded = pack(s.domain, s.params);
+        const std::string what = std::string(f) + " " + method + " " + to_string(k);
+        EXPECT_EQ(particles_wkt(every.particles), particles_wkt(bounded.particles)) << what;
+        EXPECT_EQ(every.stats.grows_excluded, 0) << what;
+        EXPECT_EQ(every.stats.fit_placements - bounded.stats.fit_placements, bounded.stats.grows_excluded) << what;
+        EXPECT_EQ(every.stats.boundary_fits, bounded.stats.boundary_fits) << what;
+        excluded += bounded.stats.grows_excluded;
+      }
+  EXPECT_GT(excluded, 5000);
+}

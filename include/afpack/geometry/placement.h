@@ -1,6 +1,7 @@
 // Placing a new particle in contact with two front elements (Xia §2.2, Alg. 3, Fig. 4):
 // two polygons (4A), a polygon and a boundary line (4B), two lines (4C).
 #pragma once
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <vector>
@@ -43,6 +44,39 @@ struct Placement_scratch {
   bool interval_first = true;
   long interval_tries = 0, interval_fallbacks = 0;
 };
+
+/// The front line place() ranks its candidates against, from ref(d) to ref(e) (a
+/// segment's ref: its point nearest the other element's ref; see place()); false when
+/// the side rule does not apply (two segments, or the two refs equal).
+inline bool front_line(const Element& d, const Element& e, Vec2& rd, Vec2& re) {
+  auto nearest = [](Vec2 a, Vec2 b, Vec2 p) {
+    const Vec2 t = b - a;
+    const double l2 = norm2(t);
+    const double u = l2 > 0 ? std::clamp(dot(p - a, t) / l2, 0.0, 1.0) : 0.0;
+    return a + u * t;
+  };
+  const bool dseg = d.kind == Element::Kind::segment, eseg = e.kind == Element::Kind::segment;
+  rd = d.ref, re = e.ref;
+  if (dseg && !eseg) rd = nearest(d.poly[0], d.poly[1], re);
+  if (eseg && !dseg) re = nearest(e.poly[0], e.poly[1], rd);
+  return !(dseg && eseg) && !(rd == re);
+}
+
+/// The locus of `element` with the particle offsets `shape` that place() last built, if
+/// the scratch still holds it; else null.
+template <class K>
+const std::vector<typename K::Point_2>* cached_locus(const Placement_scratch<K>& scratch, Poly_view element,
+                                                    Poly_view shape) {
+  auto same = [](const std::vector<Vec2>& v, Poly_view p) {
+    if (static_cast<int>(v.size()) != p.n) return false;
+    for (int i = 0; i < p.n; ++i)
+      if (!(v[i].x == p[i].x && v[i].y == p[i].y)) return false;
+    return true;
+  };
+  for (const auto& c : scratch.cache)
+    if (same(c.element, element) && same(c.shape, shape)) return &c.locus;
+  return nullptr;
+}
 
 /// Alg. 3: the reference point c of the new particle (vertex offsets `shape`) such
 /// that it touches d and e. Among all points of the two loci's boundary intersection:

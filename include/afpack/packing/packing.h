@@ -46,6 +46,10 @@ struct Pack_params {
   /// Alg. 4, branch d1 > 0: grow a particle near the boundary up to lambda_u so that it
   /// touches the boundary (as the paper). Off: only shrink overlapping particles.
   bool grow_to_boundary = true;
+  /// Alg. 4's growing skips the placement at lambda_u where the loci of the placement at
+  /// the current size show it cannot reach the line, with the same result (false: it
+  /// always places; the tests' oracle for that claim).
+  bool grow_bound = true;
   /// Open form: gravity direction (unit), "bottom" is where it points.
   Vec2 gravity{0, -1};
   /// Open form: fit a particle that touches one wall and crosses another by Alg. 4
@@ -93,6 +97,7 @@ struct Pack_stats {
   long no_placement = 0;        ///< loci did not meet on the admissible side
   long boundary_fits = 0;       ///< Alg. 4 runs
   long fit_placements = 0;      ///< placements Alg. 4 made (its steps), part of attempts
+  long grows_excluded = 0;      ///< Alg. 4 grow attempts the loci showed cannot reach the line (no placement made)
   long boundary_rejects = 0;    ///< rejected near the boundary (even lambda_l overlaps)
   long wall_placements = 0;     ///< placed against a front particle and a boundary line instead
   long front_updates = 0;       ///< Fig. 9 cases B-D

@@ -6,6 +6,16 @@
 
 namespace afpack::detail {
 
+// Are segments pq and uv within distance r of each other? Never false when they are (in
+// double: a crossing its orientation signs miss has end points within rounding of the
+// other segment, far below any r used here).
+inline bool segments_within(Vec2 p, Vec2 q, Vec2 u, Vec2 v, double r) {
+  const double o1 = cross(q - p, u - p), o2 = cross(q - p, v - p), o3 = cross(v - u, p - u), o4 = cross(v - u, q - u);
+  if (o1 * o2 <= 0 && o3 * o4 <= 0) return true;
+  return std::min({segment_distance(p, u, v), segment_distance(q, u, v), segment_distance(u, p, q),
+                   segment_distance(v, p, q)}) <= r;
+}
+
 // Alg. 4: the size at which the particle touches d, e and segment s, by secant steps on
 // the gap (fit_gap_to) where the paper halves the bracket. Returns ok with cand resized
 // and c placed, the gap to s in [0, fit_gap * size] (or at a jump of the gap, below);
@@ -48,6 +58,10 @@ typename Front_packer<K>::Fit Front_packer<K>::fit_to_line(int d, int e, Candida
   } else {
     if (!m_p.grow_to_boundary) return Fit::ok;
     if (!can_reach_line(d, e, cand, s, hi_bound)) return Fit::ok;  // the eval at hi would not reach
+    if (m_p.grow_bound && !loci_may_reach_line(d, e, cand, s, hi_bound)) {  // nor by the loci's bound
+      ++m_out.stats.grows_excluded;
+      return Fit::ok;
+    }
     a = lam_n;
     fa = d1 - band_mid(a);
     da = d1;
@@ -185,6 +199,62 @@ bool Front_packer<K>::can_reach_line(int d, int e, const Candidate& cand, int s,
   // A margin far above the rounding of either side (relative 1e-9 of the magnitudes).
   const double margin = 1e-9 * (width + std::fabs(h) + norm(a) + cand.radius);
   return h <= width + margin;
+}
+
+// The same question answered from the two loci of the placement at the current size
+// (the placement scratch still holds them). Growing Q about its reference point (inside
+// Q) by f = hi / size makes each locus L ⊕ -(f - 1)Q, so every point of the grown
+// locus's boundary lies within delta = (f - 1) max|b| of L's boundary: the position at
+// hi is within delta of both loci's boundaries, and on the front line's empty side
+// (Alg. 3's side rule, to within its tie). Q at hi reaches the line only if its
+// reference point is at most top = -f min b.n above it. So some edge of each locus,
+// both reaching below top + delta and both to within delta on the empty side, must come
+// within 2 delta of each other; else the placement at hi cannot reach the line.
+// 300 holes: the bound of can_reach_line left 2 990 grow attempts, 119 of which reached
+// the line; the others, each a placement, are mostly particles 1.5 size above the line
+// beside a neighbour that touches it.
+template <class K>
+bool Front_packer<K>::loci_may_reach_line(int d, int e, const Candidate& cand, int s, double hi) {
+  pieces(d, m_pd);
+  pieces(e, m_pe);
+  if (m_pd.size() != 1 || m_pe.size() != 1) return true;  // compound P0: several piece pairs
+  const auto* ld = cached_locus(m_scratch, m_pd[0].poly, cand.view());
+  const auto* le = cached_locus(m_scratch, m_pe[0].poly, cand.view());
+  if (!ld || !le) return true;
+  const Vec2 a = m_segs[s].a, n = inner_normal(s);
+  const double f = hi / cand.size;
+  double bmin = HUGE_VAL, r = 0;
+  for (Vec2 b : cand.offsets) bmin = std::min(bmin, dot(b, n)), r = std::max(r, norm(b));
+  const double delta = (f - 1) * r, top = -f * bmin;
+  Vec2 rd, re;
+  const bool side = front_line(m_pd[0], m_pe[0], rd, re);
+  const Vec2 dir = re - rd;
+  // Far above the rounding of the loci's vertices, the candidate and these sums.
+  const double mg = 1e-9 * (norm(a) + norm(rd) + norm(re) + r + 1);
+  const double hmax = top + delta + mg, smin = -tol::placement_tie * norm2(dir) - (delta + mg) * norm(dir);
+  auto low_edges = [&](const std::vector<typename K::Point_2>& l, std::vector<std::pair<Vec2, Vec2>>& out) {
+    out.clear();
+    const int m = static_cast<int>(l.size());
+    for (int i = 0; i < m; ++i) {
+      const auto& pi = l[i];
+      const auto& qi = l[next_index(i, m)];
+      const Vec2 p{CGAL::to_double(pi.x()), CGAL::to_double(pi.y())}, q{CGAL::to_double(qi.x()), CGAL::to_double(qi.y())};
+      if (std::min(dot(p - a, n), dot(q - a, n)) > hmax) continue;
+      if (side && std::max(cross(p - rd, dir), cross(q - rd, dir)) < smin) continue;
+      out.push_back({p, q});
+    }
+  };
+  low_edges(*ld, m_low_d);
+  low_edges(*le, m_low_e);
+  const double reach = 2 * delta + mg;
+  for (const auto& [p, q] : m_low_d)
+    for (const auto& [u, v] : m_low_e) {
+      if (std::min(u.x, v.x) - std::max(p.x, q.x) > reach || std::min(p.x, q.x) - std::max(u.x, v.x) > reach ||
+          std::min(u.y, v.y) - std::max(p.y, q.y) > reach || std::min(p.y, q.y) - std::max(u.y, v.y) > reach)
+        continue;
+      if (segments_within(p, q, u, v, reach)) return true;
+    }
+  return false;
 }
 
 // When the front segment's particle cannot be fitted near the boundary, place it

@@ -96,6 +96,8 @@ class Front_packer : Placement_engine<K> {
   Fit treat_boundary(int d, int e, Candidate& cand, Vec2& c, bool& fitted);  // Fig. 10, Eq. 17-18
   bool wall_fallback(int d, int e, Candidate& cand, Vec2 c0, Vec2& c);        // Fig. 4B
   bool can_reach_line(int d, int e, const Candidate& cand, int s, double hi);  // a bound for Alg. 4's growing
+  bool loci_may_reach_line(int d, int e, const Candidate& cand, int s, double hi);  // a sharper one
+  std::vector<std::pair<Vec2, Vec2>> m_low_d, m_low_e;  // its loci's edges low enough
 
   // ---- front --------------------------------------------------------------------------
   int new_node(int elem) {
