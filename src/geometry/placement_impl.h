@@ -193,17 +193,12 @@ std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, 
   // recently (not the other locus's).
   thread_local detail::Negated_shape<K> nb;  // -B once for both loci
   bool prepared = false;
-  auto same = [](const std::vector<Vec2>& v, Poly_view p) {
-    return static_cast<int>(v.size()) == p.n && std::equal(v.begin(), v.end(), p.p, [](Vec2 a, Vec2 b) {
-             return a.x == b.x && a.y == b.y;
-           });
-  };
   auto find = [&](Poly_view a) {
     // Not under Epeck: a lazy point whose exact value an earlier call computed has a
     // tighter approximation, which could round a later candidate differently.
     if (std::is_same<K, CGAL::Epeck>::value) return -1;
     for (int k = 0; k < Placement_scratch<K>::cached; ++k)
-      if (same(scratch.cache[k].element, a) && same(scratch.cache[k].shape, shape)) return k;
+      if (same_points(scratch.cache[k].element, a) && same_points(scratch.cache[k].shape, shape)) return k;
     return -1;
   };
   auto victim = [&](int keep) {

@@ -62,19 +62,19 @@ inline bool front_line(const Element& d, const Element& e, Vec2& rd, Vec2& re) {
   return !(dseg && eseg) && !(rd == re);
 }
 
+/// The same points, coordinate for coordinate (a cached locus's key).
+inline bool same_points(const std::vector<Vec2>& v, Poly_view p) {
+  return static_cast<int>(v.size()) == p.n &&
+         std::equal(v.begin(), v.end(), p.p, [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; });
+}
+
 /// The locus of `element` with the particle offsets `shape` that place() last built, if
 /// the scratch still holds it; else null.
 template <class K>
 const std::vector<typename K::Point_2>* cached_locus(const Placement_scratch<K>& scratch, Poly_view element,
                                                     Poly_view shape) {
-  auto same = [](const std::vector<Vec2>& v, Poly_view p) {
-    if (static_cast<int>(v.size()) != p.n) return false;
-    for (int i = 0; i < p.n; ++i)
-      if (!(v[i].x == p[i].x && v[i].y == p[i].y)) return false;
-    return true;
-  };
   for (const auto& c : scratch.cache)
-    if (same(c.element, element) && same(c.shape, shape)) return &c.locus;
+    if (same_points(c.element, element) && same_points(c.shape, shape)) return &c.locus;
   return nullptr;
 }
 
