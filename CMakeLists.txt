@@ -82,9 +82,28 @@ target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
 # The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
 set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp src/mesh/refine.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")
 
+# Precompiled headers, build time only: the CGAL kernels and JSON that nearly every unit
+# parses (GCC, one unit each: tests/core/test_shape.cpp 15.4 -> 6.3 s,
+# src/packing/instantiate_filtered.cpp 22.3 -> 13.8 s; clang with the sanitizers:
+# test_shape.cpp 11.4 -> 6.4 s). Targets compiled with afpack_core's flags reuse its PCH,
+# the tests that of afpack_testlib (tests/).
+option(AFPACK_PCH "Precompile the common third-party headers" ON)
+set(AFPACK_PCH_HEADERS <CGAL/Simple_cartesian.h> <CGAL/Exact_predicates_exact_constructions_kernel.h>
+    <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Polygon_2.h> <nlohmann/json.hpp> <vector> <string>
+    <map> <functional>)
+function(afpack_reuse_pch target donor)
+  if(AFPACK_PCH)
+    target_precompile_headers(${target} REUSE_FROM ${donor})
+  endif()
+endfunction()
+if(AFPACK_PCH)
+  target_precompile_headers(afpack_core PRIVATE ${AFPACK_PCH_HEADERS})
+endif()
+
 add_executable(afpack src/cli/main.cpp)
 target_link_libraries(afpack PRIVATE afpack_core nlohmann_json::nlohmann_json)
 target_compile_options(afpack PRIVATE ${AFPACK_WARNINGS})
+afpack_reuse_pch(afpack afpack_core)
 
 enable_testing()
 add_subdirectory(tests)

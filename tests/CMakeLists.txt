@@ -1,18 +1,42 @@
-# Exact oracles (GJK pairs, the gravity heuristic) shared with tools/ (CGAL-heavy: compiled once).
-add_library(afpack_testlib STATIC support/gjk_oracle.cpp support/gravity_oracle.cpp support/spaces_oracle.cpp)
-target_include_directories(afpack_testlib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(afpack_testlib PUBLIC afpack_core)
-target_compile_options(afpack_testlib PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
+# Exact oracles shared with tools/ (CGAL-heavy: compiled once). The GJK pair oracle serves
+# the geometry tests, the fuzzers and tools/; the heuristics' oracles (gravity and spaces,
+# CGAL's Boolean operations on Epeck) only the slow test_gravity_oracle, which pulls it
+# into the build when it is built itself.
+add_library(afpack_testlib STATIC support/gjk_oracle.cpp)
+option(AFPACK_BUILD_SLOW_TESTS "Build the test executables labelled slow" ON)
+add_library(afpack_heuristic_oracles STATIC EXCLUDE_FROM_ALL support/gravity_oracle.cpp support/spaces_oracle.cpp)
+# Every unit of tests/ is compiled with the same options (afpack_test_options), so all
+# reuse afpack_testlib's precompiled headers.
+function(afpack_test_options target)
+  target_link_libraries(${target} PRIVATE GTest::gtest)
+  target_compile_options(${target} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
+  target_compile_definitions(${target} PRIVATE AFPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(NOT target STREQUAL afpack_testlib)
+    afpack_reuse_pch(${target} afpack_testlib)
+  endif()
+endfunction()
+foreach(lib afpack_testlib afpack_heuristic_oracles)
+  target_include_directories(${lib} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(${lib} PUBLIC afpack_core)
+  afpack_test_options(${lib})
+endforeach()
+if(AFPACK_PCH)
+  target_precompile_headers(afpack_testlib PRIVATE ${AFPACK_PCH_HEADERS} <gtest/gtest.h>)
+endif()
 
 include(GoogleTest)
 # Test executables whose name is in AFPACK_SLOW_TESTS get the label "slow" (left out of
-# the sanitized run).
+# the sanitized run). That run never executes them, so its build (tools/test configures it
+# with AFPACK_BUILD_SLOW_TESTS=OFF) does not compile them either: under ASan the gravity
+# oracle alone took a fifth of the sanitized build on the CI machine.
 set(AFPACK_SLOW_TESTS test_completeness test_gravity_oracle)
 function(afpack_test name)
+  if(name IN_LIST AFPACK_SLOW_TESTS AND NOT AFPACK_BUILD_SLOW_TESTS)
+    return()
+  endif()
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE afpack_core afpack_testlib GTest::gtest_main)
-  target_compile_options(${name} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
-  target_compile_definitions(${name} PRIVATE AFPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  afpack_test_options(${name})
   if(name IN_LIST AFPACK_SLOW_TESTS)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS slow)
   else()
@@ -31,7 +55,12 @@ afpack_test(test_open_form packing/test_open_form.cpp)
 afpack_test(test_completeness packing/test_completeness.cpp)
 afpack_test(test_gravity packing/test_gravity.cpp)
 afpack_test(test_gravity_oracle packing/test_gravity_oracle.cpp)
-add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:afpack> ${PROJECT_SOURCE_DIR}/data)
+if(TARGET test_gravity_oracle)
+  target_link_libraries(test_gravity_oracle PRIVATE afpack_heuristic_oracles)
+endif()
+if(AFPACK_BUILD_SLOW_TESTS)
+  add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:afpack> ${PROJECT_SOURCE_DIR}/data)
+endif()
 afpack_test(test_mesh mesh/test_mesh.cpp)
 afpack_test(test_mesh_io mesh/test_mesh_io.cpp io/test_lmgc90.cpp)
 target_include_directories(test_mesh_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/mesh)
@@ -39,7 +68,9 @@ afpack_test(test_vem effects/test_vem.cpp)
 afpack_test(test_stats stats/test_packing_stats.cpp)
 
 # The CLI contract is slow too (seed sweeps are in test_completeness).
-set_tests_properties(cli.contract PROPERTIES LABELS slow)
+if(AFPACK_BUILD_SLOW_TESTS)
+  set_tests_properties(cli.contract PROPERTIES LABELS slow)
+endif()
 
 # Fuzz targets (tests/fuzz): every build replays the seed corpus and the regression
 # inputs (through a plain main(), or in the clang build (AFPACK_FUZZ) through the fuzzer
@@ -55,6 +86,7 @@ foreach(t scene wkt verify geometry)
     # The fuzzer itself replays the inputs (-runs=0: each input once, then exit).
     add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE afpack_core afpack_testlib)
+    afpack_test_options(fuzz_${t})
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     add_test(NAME fuzz_corpus.${t} COMMAND fuzz_${t} -runs=0 ${inputs})
     add_test(NAME fuzz.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:fuzz_${t}>
@@ -63,7 +95,7 @@ foreach(t scene wkt verify geometry)
   else()
     add_executable(replay_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
     target_link_libraries(replay_${t} PRIVATE afpack_core afpack_testlib)
-    target_compile_options(replay_${t} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
+    afpack_test_options(replay_${t})
     add_test(NAME fuzz_corpus.${t} COMMAND replay_${t} ${inputs})
   endif()
 endforeach()
