@@ -12,6 +12,7 @@
 #include "afpack/effects/effect.h"
 #include "afpack/effects/vem.h"
 #include "afpack/mesh/refine.h"
+#include "sanitized.h"
 
 #include <map>
 
@@ -126,11 +127,13 @@ TEST(Vem, LaminateMatchesTheWienerMeans) {
 // element per cell lets them exchange flux there as if connected. A conforming method
 // only errs upwards, and the error shrinks with the elements: two levels of refinement
 // ("refine": 2) bring it within the bounds, and each nested level lowers k_eff.
+// Under AddressSanitizer (70 s there, 3 s in the plain build) the x direction only.
 TEST(Vem, PackingsLieWithinHashinShtrikman) {
+  const std::vector<const char*> dirs = test::kSanitized ? std::vector<const char*>{"x"} : std::vector<const char*>{"x", "y"};
   for (std::uint64_t seed : {1, 2, 3}) {
     const Scene sc = unit_square(0.03, seed, 4 + static_cast<int>(seed));
     const Mesh m = build_mesh(sc.domain, packed(sc));
-    for (const char* dir : {"x", "y"})
+    for (const char* dir : dirs)
       for (auto kk : {std::pair<double, double>{1, 0.1}, {1, 0.01}, {10, 1}, {1, 5}, {0.1, 1}}) {
         const bool voids_conduct = kk.second > kk.first;
         const int refine = voids_conduct ? 2 : 0;

@@ -4,6 +4,7 @@
 
 #include "afpack/geometry/gjk.h"
 #include "gjk_oracle.h"
+#include "sanitized.h"
 
 using namespace afpack;
 
@@ -24,17 +25,7 @@ TEST(Gjk, KnownAnswers) {
 // Under AddressSanitizer, with CGAL's assertions on, the exact oracle runs about 1000x
 // slower (250 pairs took 270 s, most of the sanitized CI run): 60 pairs per family there,
 // enough to run every path under the sanitizers (the full million is tools/gjk_crosscheck).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kSample = 60;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr int kSample = 60;
-#else
-constexpr int kSample = 2500;
-#endif
-#else
-constexpr int kSample = 2500;
-#endif
+constexpr int kSample = afpack::test::kSanitized ? 60 : 2500;
 
 TEST(Gjk, CrosscheckSampleNoDisagreementOutsideBand) {
   Rng rng(31);

@@ -16,6 +16,7 @@
 #include "afpack/scene/scene.h"
 #include "afpack/verify/verify.h"
 #include "mesh_fixtures.h"
+#include "sanitized.h"
 
 using namespace afpack;
 using namespace afpack::test;
@@ -302,11 +303,12 @@ TEST(MeshKnown, FourSquaresByHand) {
 // Filtered (double filters, exact fallback) and exact-only predicates give the same
 // mesh on the same packing, and the contact features agree with a brute-force
 // rational oracle.
+// Under AddressSanitizer (44 s there, 5 s in the plain build) 400 particles per scene.
 TEST(MeshKernels, FilteredAndExactGiveTheSameMesh) {
   for (const char* f : {"paper/eb_circle.json", "hard/far_offset.json", "hard/collinear_vertices.json", "hard/tiny_edge.json"}) {
     SCOPED_TRACE(f);
     Scene sc = load_scene(std::string(AFPACK_SOURCE_DIR) + "/data/" + f);
-    sc.params.max_particles = 1500;
+    sc.params.max_particles = kSanitized ? 400 : 1500;
     const Polygon_list ps = packed(sc);
     Mesh_params mp;
     const Mesh a = build_mesh(sc.domain, ps, mp);
