@@ -20,12 +20,15 @@ inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm2(Vec2 a) { return dot(a, a); }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
 /// Euclidean distance from p to the segment ab.
-inline double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+/// The point of segment ab nearest to p (a when the segment is a point).
+inline Vec2 nearest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 t = b - a;
   const double l2 = norm2(t), v = l2 > 0 ? dot(p - a, t) / l2 : 0.0;
   const double u = v < 0 ? 0.0 : (v > 1 ? 1.0 : v);
-  return norm(p - (a + u * t));
+  return a + u * t;
 }
+
+inline double segment_distance(Vec2 p, Vec2 a, Vec2 b) { return norm(p - nearest_on_segment(p, a, b)); }
 
 /// A read-only convex polygon: n >= 2 vertices, counter-clockwise. n == 2 is a segment
 /// (a degenerate "2-gon"), which lets the locus and contact code treat walls and

@@ -49,16 +49,10 @@ struct Placement_scratch {
 /// segment's ref: its point nearest the other element's ref; see place()); false when
 /// the side rule does not apply (two segments, or the two refs equal).
 inline bool front_line(const Element& d, const Element& e, Vec2& rd, Vec2& re) {
-  auto nearest = [](Vec2 a, Vec2 b, Vec2 p) {
-    const Vec2 t = b - a;
-    const double l2 = norm2(t);
-    const double u = l2 > 0 ? std::clamp(dot(p - a, t) / l2, 0.0, 1.0) : 0.0;
-    return a + u * t;
-  };
   const bool dseg = d.kind == Element::Kind::segment, eseg = e.kind == Element::Kind::segment;
   rd = d.ref, re = e.ref;
-  if (dseg && !eseg) rd = nearest(d.poly[0], d.poly[1], re);
-  if (eseg && !dseg) re = nearest(e.poly[0], e.poly[1], rd);
+  if (dseg && !eseg) rd = nearest_on_segment(re, d.poly[0], d.poly[1]);
+  if (eseg && !dseg) re = nearest_on_segment(rd, e.poly[0], e.poly[1]);
   return !(dseg && eseg) && !(rd == re);
 }
 

@@ -66,9 +66,7 @@ class Placement_engine {
     if (const int k = piece_of(el); k >= 0) return m_hole_pieces[k].ref;
     const auto& w = m_seg_pts[wall_of(el)];
     if (other == -2 || wall_of(other) >= 0) return 0.5 * (w[0] + w[1]);
-    const Vec2 o = ref(other), t = w[1] - w[0];
-    const double u = std::clamp(dot(o - w[0], t) / norm2(t), 0.0, 1.0);
-    return w[0] + u * t;
+    return nearest_on_segment(ref(other), w[0], w[1]);
   }
   static void instance(const Candidate& cand, Vec2 c, std::vector<Vec2>& v) {
     v.resize(cand.offsets.size());
