@@ -35,8 +35,12 @@ if(AFPACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer's coverage instrumentation only where the fuzzers explore (the library, the
+# command, the fuzz targets), not in the tests' own units (test_packing_stats.cpp under
+# ASan: 27.8 -> 23.0 s to compile without it).
+set(AFPACK_FUZZ_COVERAGE "")
 if(AFPACK_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(AFPACK_FUZZ_COVERAGE -fsanitize=fuzzer-no-link)
 endif()
 
 # Same bits on every machine: no fused multiply-add contraction (determinism). -Werror in
@@ -78,7 +82,7 @@ if(CHOLMOD_LIB AND CHOLMOD_INCLUDE)
   target_link_libraries(afpack_core PRIVATE ${CHOLMOD_LIB})
   set_source_files_properties(src/effects/vem.cpp PROPERTIES COMPILE_DEFINITIONS AFPACK_HAVE_CHOLMOD)
 endif()
-target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS})
+target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS} ${AFPACK_FUZZ_COVERAGE})
 # The domain's sweep (Arr_segment_traits_2 on Epeck) is CGAL-heavy too.
 set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp src/mesh/refine.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")
 
@@ -100,10 +104,14 @@ if(AFPACK_PCH)
   target_precompile_headers(afpack_core PRIVATE ${AFPACK_PCH_HEADERS})
 endif()
 
-add_executable(afpack src/cli/main.cpp)
-target_link_libraries(afpack PRIVATE afpack_core nlohmann_json::nlohmann_json)
-target_compile_options(afpack PRIVATE ${AFPACK_WARNINGS})
-afpack_reuse_pch(afpack afpack_core)
+# The sanitized build (tools/test) leaves the command out: none of the tests it runs uses it.
+option(AFPACK_BUILD_CLI "Build the afpack command" ON)
+if(AFPACK_BUILD_CLI)
+  add_executable(afpack src/cli/main.cpp)
+  target_link_libraries(afpack PRIVATE afpack_core nlohmann_json::nlohmann_json)
+  target_compile_options(afpack PRIVATE ${AFPACK_WARNINGS} ${AFPACK_FUZZ_COVERAGE})
+  afpack_reuse_pch(afpack afpack_core)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

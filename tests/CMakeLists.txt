@@ -58,7 +58,7 @@ afpack_test(test_gravity_oracle packing/test_gravity_oracle.cpp)
 if(TARGET test_gravity_oracle)
   target_link_libraries(test_gravity_oracle PRIVATE afpack_heuristic_oracles)
 endif()
-if(AFPACK_BUILD_SLOW_TESTS)
+if(AFPACK_BUILD_SLOW_TESTS AND TARGET afpack)
   add_test(NAME cli.contract COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:afpack> ${PROJECT_SOURCE_DIR}/data)
 endif()
 afpack_test(test_mesh mesh/test_mesh.cpp)
@@ -68,7 +68,7 @@ afpack_test(test_vem effects/test_vem.cpp)
 afpack_test(test_stats stats/test_packing_stats.cpp)
 
 # The CLI contract is slow too (seed sweeps are in test_completeness).
-if(AFPACK_BUILD_SLOW_TESTS)
+if(TEST cli.contract)
   set_tests_properties(cli.contract PROPERTIES LABELS slow)
 endif()
 
@@ -84,9 +84,12 @@ foreach(t scene wkt verify geometry)
   endif()
   if(AFPACK_FUZZ)
     # The fuzzer itself replays the inputs (-runs=0: each input once, then exit).
+    # With the coverage instrumentation, as afpack_core, whose precompiled headers it
+    # takes (clang refuses a PCH built without it).
     add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE afpack_core afpack_testlib)
-    afpack_test_options(fuzz_${t})
+    target_compile_options(fuzz_${t} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY} ${AFPACK_FUZZ_COVERAGE})
+    afpack_reuse_pch(fuzz_${t} afpack_core)
     target_link_options(fuzz_${t} PRIVATE -fsanitize=fuzzer)
     add_test(NAME fuzz_corpus.${t} COMMAND fuzz_${t} -runs=0 ${inputs})
     add_test(NAME fuzz.${t} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:fuzz_${t}>
