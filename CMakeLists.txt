@@ -87,10 +87,9 @@ target_compile_options(afpack_core PRIVATE ${AFPACK_WARNINGS} ${AFPACK_FUZZ_COVE
 set_source_files_properties(src/domain/domain.cpp src/mesh/arrangement.cpp src/mesh/arrangement_sweep.cpp src/mesh/refine.cpp PROPERTIES COMPILE_OPTIONS "${AFPACK_CGAL_HEAVY}")
 
 # Precompiled headers, build time only: the CGAL kernels and JSON that nearly every unit
-# parses (GCC, one unit each: tests/core/test_shape.cpp 15.4 -> 6.3 s,
-# src/packing/instantiate_filtered.cpp 22.3 -> 13.8 s; clang with the sanitizers:
-# test_shape.cpp 11.4 -> 6.4 s). Targets compiled with afpack_core's flags reuse its PCH,
-# the tests that of afpack_testlib (tests/).
+# parses. A clean plain build (GCC, 2 cores) 7 min 55 s -> 7 min 35 s; clang with the
+# sanitizers gains more per unit (tests/core/test_shape.cpp 11.4 -> 6.4 s). Targets
+# compiled with afpack_core's flags reuse its PCH, the tests that of afpack_testlib.
 option(AFPACK_PCH "Precompile the common third-party headers" ON)
 set(AFPACK_PCH_HEADERS <CGAL/Simple_cartesian.h> <CGAL/Exact_predicates_exact_constructions_kernel.h>
     <CGAL/Exact_predicates_inexact_constructions_kernel.h> <CGAL/Polygon_2.h> <nlohmann/json.hpp> <vector> <string>

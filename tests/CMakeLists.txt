@@ -5,8 +5,8 @@
 add_library(afpack_testlib STATIC support/gjk_oracle.cpp)
 option(AFPACK_BUILD_SLOW_TESTS "Build the test executables labelled slow" ON)
 add_library(afpack_heuristic_oracles STATIC EXCLUDE_FROM_ALL support/gravity_oracle.cpp support/spaces_oracle.cpp)
-# Every unit of tests/ is compiled with the same options (afpack_test_options), so all
-# reuse afpack_testlib's precompiled headers.
+# Every unit of tests/ but the fuzz targets is compiled with the same options
+# (afpack_test_options), so all reuse afpack_testlib's precompiled headers.
 function(afpack_test_options target)
   target_link_libraries(${target} PRIVATE GTest::gtest)
   target_compile_options(${target} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY})
@@ -28,7 +28,7 @@ include(GoogleTest)
 # Test executables whose name is in AFPACK_SLOW_TESTS get the label "slow" (left out of
 # the sanitized run). That run never executes them, so its build (tools/test configures it
 # with AFPACK_BUILD_SLOW_TESTS=OFF) does not compile them either: under ASan the gravity
-# oracle alone took a fifth of the sanitized build on the CI machine.
+# oracle alone took a sixth of the sanitized build on the CI machine.
 set(AFPACK_SLOW_TESTS test_completeness test_gravity_oracle)
 function(afpack_test name)
   if(name IN_LIST AFPACK_SLOW_TESTS AND NOT AFPACK_BUILD_SLOW_TESTS)
