@@ -7,12 +7,7 @@ namespace afpack::detail {
 
 double distance_to_boundary(const std::vector<Boundary_segment>& segs, Vec2 p) {
   double best = HUGE_VAL;
-  for (const Boundary_segment& b : segs) {
-    const Vec2 t = b.b - b.a;
-    const double l2 = norm2(t);
-    const double u = l2 > 0 ? std::clamp(dot(p - b.a, t) / l2, 0.0, 1.0) : 0.0;
-    best = std::min(best, norm(p - (b.a + u * t)));
-  }
+  for (const Boundary_segment& b : segs) best = std::min(best, segment_distance(p, b.a, b.b));
   return best;
 }
 

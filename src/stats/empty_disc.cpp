@@ -22,9 +22,8 @@ double signed_polygon_distance(Vec2 q, Poly_view p) {
   for (int i = 0; i < p.n; ++i) {
     const Vec2 a = p[i], t = p[next_index(i, p.n)] - a;
     if (!(cross(t, q - a) < 0)) continue;
-    inside = false;
-    const double u = std::clamp(dot(q - a, t) / norm2(t), 0.0, 1.0);
-    best = std::min(best, norm2(q - (a + u * t)));
+    inside = false;  // t != 0 here (a zero edge has cross 0)
+    best = std::min(best, norm2(q - nearest_on_segment(q, a, p[next_index(i, p.n)])));
   }
   if (!inside) return std::sqrt(best);
   double depth2 = HUGE_VAL;  // squared distance to the nearest edge line

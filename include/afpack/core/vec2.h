@@ -19,7 +19,6 @@ inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
 inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 inline double norm2(Vec2 a) { return dot(a, a); }
 inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
-/// Euclidean distance from p to the segment ab.
 /// The point of segment ab nearest to p (a when the segment is a point).
 inline Vec2 nearest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 t = b - a;
@@ -28,6 +27,7 @@ inline Vec2 nearest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
   return a + u * t;
 }
 
+/// Euclidean distance from p to the segment ab.
 inline double segment_distance(Vec2 p, Vec2 a, Vec2 b) { return norm(p - nearest_on_segment(p, a, b)); }
 
 /// A read-only convex polygon: n >= 2 vertices, counter-clockwise. n == 2 is a segment
