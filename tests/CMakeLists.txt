@@ -1,8 +1,8 @@
-# Exact oracles shared with tools/ (CGAL-heavy: compiled once). The GJK pair oracle serves
-# the geometry tests, the fuzzers and tools/; the heuristics' oracles (gravity and spaces,
-# CGAL's Boolean operations on Epeck) only the slow test_gravity_oracle, which pulls it
-# into the build when it is built itself.
-add_library(afpack_testlib STATIC support/gjk_oracle.cpp)
+# Exact oracles shared with tools/ (compiled once). The GJK pair oracle and the exact
+# convex predicates serve the geometry tests, the fuzzers and tools/; the heuristics'
+# oracles (gravity and spaces) only the slow test_gravity_oracle, which pulls them into
+# the build when it is built itself.
+add_library(afpack_testlib STATIC support/gjk_oracle.cpp support/exact_convex.cpp)
 option(AFPACK_BUILD_SLOW_TESTS "Build the test executables labelled slow" ON)
 add_library(afpack_heuristic_oracles STATIC EXCLUDE_FROM_ALL support/gravity_oracle.cpp support/spaces_oracle.cpp)
 # Every unit of tests/ but the fuzz targets is compiled with the same options
@@ -20,11 +20,17 @@ foreach(lib afpack_testlib afpack_heuristic_oracles)
   target_link_libraries(${lib} PUBLIC afpack_core)
   afpack_test_options(${lib})
 endforeach()
+target_link_libraries(afpack_heuristic_oracles PUBLIC afpack_testlib)
 if(AFPACK_PCH)
   target_precompile_headers(afpack_testlib PRIVATE ${AFPACK_PCH_HEADERS} <gtest/gtest.h>)
 endif()
 
 include(GoogleTest)
+# Everything ctest runs (tools/test builds only this target, not the hand-run tools/).
+add_custom_target(afpack_tests)
+if(TARGET afpack)
+  add_dependencies(afpack_tests afpack)
+endif()
 # Test executables whose name is in AFPACK_SLOW_TESTS get the label "slow" (left out of
 # the sanitized run). That run never executes them, so its build (tools/test configures it
 # with AFPACK_BUILD_SLOW_TESTS=OFF) does not compile them either: under ASan the gravity
@@ -35,6 +41,7 @@ function(afpack_test name)
     return()
   endif()
   add_executable(${name} ${ARGN})
+  add_dependencies(afpack_tests ${name})
   target_link_libraries(${name} PRIVATE afpack_core afpack_testlib GTest::gtest_main)
   afpack_test_options(${name})
   if(name IN_LIST AFPACK_SLOW_TESTS)
@@ -87,6 +94,7 @@ foreach(t scene wkt verify geometry)
     # With the coverage instrumentation, as afpack_core, whose precompiled headers it
     # takes (clang refuses a PCH built without it).
     add_executable(fuzz_${t} fuzz/fuzz_${t}.cpp)
+    add_dependencies(afpack_tests fuzz_${t})
     target_link_libraries(fuzz_${t} PRIVATE afpack_core afpack_testlib)
     target_compile_options(fuzz_${t} PRIVATE ${AFPACK_WARNINGS} ${AFPACK_CGAL_HEAVY} ${AFPACK_FUZZ_COVERAGE})
     afpack_reuse_pch(fuzz_${t} afpack_core)
@@ -97,6 +105,7 @@ foreach(t scene wkt verify geometry)
     set_tests_properties(fuzz.${t} PROPERTIES LABELS fuzz TIMEOUT 900)
   else()
     add_executable(replay_${t} fuzz/fuzz_${t}.cpp fuzz/replay_main.cpp)
+    add_dependencies(afpack_tests replay_${t})
     target_link_libraries(replay_${t} PRIVATE afpack_core afpack_testlib)
     afpack_test_options(replay_${t})
     add_test(NAME fuzz_corpus.${t} COMMAND replay_${t} ${inputs})

@@ -19,6 +19,9 @@ fi
 build="$root/build"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+else  # 0.3 s; make knows a target added since the last configure only after one
+  cmake -S "$root" -B "$build" >/dev/null
 fi
 jobs="${AFPACK_JOBS:-$(nproc)}"
-cmake --build "$build" -j "$jobs" -- --no-print-directory >&2
+# AFPACK_SETUP_TARGET (tools/test: afpack_tests) builds one target instead of all.
+cmake --build "$build" -j "$jobs" ${AFPACK_SETUP_TARGET:+--target "$AFPACK_SETUP_TARGET"} -- --no-print-directory >&2

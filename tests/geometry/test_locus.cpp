@@ -1,12 +1,13 @@
-// Oracle: our O(n+m) locus against CGAL::minkowski_sum_2 on Epeck (and, for segments,
-// against the exact convex hull of the two translated copies): the symmetric difference
-// must be empty. Integer-coordinate inputs make every kernel exact, so fast and
-// filtered must then give the same vertices as exact.
+// Oracle: our O(n+m) locus (Alg. 1-2) against the exact convex hull of all n*m vertex
+// differences a_i - b_j on Epeck, which is A (+) (-B) for convex A and B (and, for a
+// segment A, the hull of the two translated copies of -B): the same cyclic vertex list.
+// Integer-coordinate inputs make every kernel exact, so fast and filtered must then give
+// the same vertices as exact.
 #include <gtest/gtest.h>
 
-#include <CGAL/Boolean_set_operations_2.h>
-#include <CGAL/convex_hull_2.h>
-#include <CGAL/minkowski_sum_2.h>
+#include <algorithm>
+
+#include "exact_convex.h"
 
 #include "afpack/core/shape.h"
 #include "afpack/geometry/hull.h"
@@ -15,36 +16,28 @@
 
 using namespace afpack;
 using EK = Exact_kernel;
-using Poly = CGAL::Polygon_2<EK>;
 
 namespace {
 
-Poly to_poly(const std::vector<Vec2>& v) {
-  Poly p;
-  for (const Vec2& q : v) p.push_back(EK::Point_2(q.x, q.y));
-  return p;
+using Ring = std::vector<EK::Point_2>;
+
+Ring oracle_sum(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  Ring pa;
+  for (const Vec2& w : a) pa.emplace_back(w.x, w.y);
+  return oracle::minkowski_difference_hull(pa, b);
 }
 
-// Returns true if the symmetric difference of ours and the oracle is empty.
-bool same_region(const std::vector<EK::Point_2>& ours, const CGAL::Polygon_with_holes_2<EK>& oracle) {
-  Poly p(ours.begin(), ours.end());
-  if (!p.is_simple() || !p.is_convex() || p.orientation() != CGAL::COUNTERCLOCKWISE) return false;
-  std::vector<CGAL::Polygon_with_holes_2<EK>> diff;
-  CGAL::symmetric_difference(CGAL::Polygon_with_holes_2<EK>(p), oracle, std::back_inserter(diff));
-  return diff.empty();
-}
-
-CGAL::Polygon_with_holes_2<EK> oracle_sum(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
-  std::vector<Vec2> nb;
-  for (const Vec2& q : b) nb.push_back(-q);
-  if (a.size() == 2) {  // a segment: hull of the two translated copies of -B
-    std::vector<EK::Point_2> pts, hull;
-    for (const Vec2& w : a)
-      for (const Vec2& q : nb) pts.emplace_back(EK::FT(w.x) + EK::FT(q.x), EK::FT(w.y) + EK::FT(q.y));
-    CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
-    return CGAL::Polygon_with_holes_2<EK>(Poly(hull.begin(), hull.end()));
-  }
-  return CGAL::minkowski_sum_2(to_poly(a), to_poly(nb));
+// Two convex counter-clockwise rings without collinear vertices bound the same region
+// exactly when their vertex lists are equal up to the starting vertex.
+bool same_region(const Ring& ours, const Ring& oracle) {
+  const std::size_t n = oracle.size();
+  if (ours.size() != n || n < 3) return false;
+  const auto start = std::find(ours.begin(), ours.end(), oracle[0]);
+  if (start == ours.end()) return false;
+  const std::size_t k = static_cast<std::size_t>(start - ours.begin());
+  for (std::size_t i = 0; i < n; ++i)
+    if (ours[(k + i) % n] != oracle[i]) return false;
+  return true;
 }
 
 std::vector<Vec2> random_poly(Rng& rng, double size, Vec2 at) {
@@ -56,7 +49,7 @@ std::vector<Vec2> random_poly(Rng& rng, double size, Vec2 at) {
 }
 
 void expect_locus(const std::vector<Vec2>& a, const std::vector<Vec2>& b, const char* what) {
-  std::vector<EK::Point_2> out;
+  Ring out;
   minkowski_locus<EK>({a.data(), (int)a.size()}, {b.data(), (int)b.size()}, out);
   EXPECT_TRUE(same_region(out, oracle_sum(a, b))) << what;
   // No collinear vertices in the output.

@@ -1,6 +1,5 @@
 #include "gjk_oracle.h"
 
-#include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Polygon_2.h>
 
 #include <algorithm>
@@ -8,11 +7,11 @@
 #include <cmath>
 
 #include "afpack/core/shape.h"
-#include "afpack/geometry/contact.h"
 #include "afpack/geometry/gjk.h"
 #include "afpack/geometry/hull.h"
 #include "afpack/geometry/kernels.h"
 #include "afpack/geometry/penetration.h"
+#include "exact_convex.h"
 
 namespace afpack::oracle {
 
@@ -117,10 +116,8 @@ Exact_truth exact_truth(const Pair& p) {
   for (const Vec2& q : p.a) pa.push_back(EK::Point_2(q.x, q.y));
   for (const Vec2& q : p.b) pb.push_back(EK::Point_2(q.x, q.y));
   Exact_truth t;
-  t.closed_intersect = CGAL::do_intersect(pa, pb);
-  if (t.closed_intersect) {
-    const Contact_state st = polygon_contact<EK>(Poly_view{p.a.data(), (int)p.a.size()}, Poly_view{p.b.data(), (int)p.b.size()});
-    if (st == Contact_state::touch) { t.signed_gap = 0; return t; }
+  t.interiors_overlap = interiors_overlap(pa, pb);
+  if (t.interiors_overlap) {
     // Only its magnitude is needed (inside or outside the band); the sign is exact.
     const double depth = penetration_depth({p.a.data(), (int)p.a.size()}, {p.b.data(), (int)p.b.size()});
     t.signed_gap = -std::max(depth, 0.0);
@@ -145,7 +142,7 @@ void crosscheck(const Pair& p, Crosscheck_counts& c) {
   const Exact_truth t = exact_truth(p);
   const Gjk_result g = gjk_distance({p.a.data(), (int)p.a.size()}, {p.b.data(), (int)p.b.size()});
   const double tau = tolerance_band(p);
-  const bool exact_overlap = t.closed_intersect;
+  const bool exact_overlap = t.interiors_overlap;
   const bool disagree = g.overlap != exact_overlap;
   ++c.pairs;
   if (std::fabs(t.signed_gap) > tau) {

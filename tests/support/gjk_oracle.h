@@ -22,7 +22,7 @@ const std::vector<std::string>& pair_families();
 
 struct Exact_truth {
   double signed_gap;  ///< > 0 separated (exact distance), 0 touch, < 0 minus penetration
-  bool closed_intersect;  ///< CGAL::do_intersect on Epeck Polygon_2
+  bool interiors_overlap;  ///< exact, on Epeck (touching is not overlapping)
 };
 Exact_truth exact_truth(const Pair& p);
 

@@ -1,13 +1,11 @@
 #include "gravity_oracle.h"
 
-#include <CGAL/Boolean_set_operations_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
-#include <CGAL/Polygon_set_2.h>
-#include <CGAL/Polygon_with_holes_2.h>
-#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
+
+#include "exact_convex.h"
 
 namespace afpack::oracle {
 
@@ -17,23 +15,11 @@ using K = CGAL::Exact_predicates_exact_constructions_kernel;
 using Pt = K::Point_2;
 using Seg = K::Segment_2;
 using Poly = CGAL::Polygon_2<K>;
-using Pwh = CGAL::Polygon_with_holes_2<K>;
-using Pset = CGAL::Polygon_set_2<K>;
 
 Poly ring_poly(const std::vector<Vec2>& r) {
   Poly p;
   for (const Vec2& v : r) p.push_back(Pt(v.x, v.y));
   return p;
-}
-
-// The locus of the polygon's centroid while it touches A: the boundary of A (+) (-Q),
-// the convex hull of every a_j - q_i (A a polygon, or a segment's two end points).
-std::vector<Pt> locus(const std::vector<Pt>& a, const std::vector<Vec2>& q) {
-  std::vector<Pt> pts, hull;
-  for (const Pt& p : a)
-    for (const Vec2& o : q) pts.push_back(Pt(p.x() - o.x, p.y() - o.y));
-  CGAL::convex_hull_2(pts.begin(), pts.end(), std::back_inserter(hull));
-  return hull;
 }
 
 void intersections(const std::vector<Pt>& l1, const std::vector<Pt>& l2, std::vector<Pt>& out) {
@@ -81,7 +67,7 @@ Gravity_answer best_valid_position(const Domain& domain, const std::vector<std::
     sources.push_back(v);
   }
   std::vector<std::vector<Pt>> loci;
-  for (const auto& s : sources) loci.push_back(locus(s, offsets));
+  for (const auto& s : sources) loci.push_back(minkowski_difference_hull(s, offsets));
   std::vector<Pt> pts;
   std::vector<std::pair<int, int>> from;
   for (std::size_t i = 0; i < loci.size(); ++i)
@@ -99,11 +85,12 @@ Gravity_answer best_valid_position(const Domain& domain, const std::vector<std::
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
 
-  std::vector<Pwh> regions;
+  std::vector<Poly> outers;
+  std::vector<std::vector<Poly>> holes;
   for (const Region& rg : domain.regions) {
-    std::vector<Poly> holes;
-    for (const Ring& h : rg.holes) holes.push_back(ring_poly(h));
-    regions.emplace_back(ring_poly(rg.outer), holes.begin(), holes.end());
+    outers.push_back(ring_poly(rg.outer));
+    holes.emplace_back();
+    for (const Ring& h : rg.holes) holes.back().push_back(ring_poly(h));
   }
   std::vector<Poly> parts;
   std::vector<std::pair<Vec2, Vec2>> boxes;
@@ -132,14 +119,12 @@ Gravity_answer best_valid_position(const Domain& domain, const std::vector<std::
       if (boxes[k].first.x > hi.x + m || boxes[k].second.x < lo.x - m || boxes[k].first.y > hi.y + m ||
           boxes[k].second.y < lo.y - m)
         continue;
-      Pset s(q);
-      s.intersection(parts[k]);
-      ok = s.is_empty();
+      ok = !interiors_overlap(q, parts[k]);
     }
     if (!ok) continue;
-    Pset outside(q);
-    for (const Pwh& r : regions) outside.difference(r);
-    if (!outside.is_empty()) continue;
+    bool inside = false;
+    for (std::size_t r = 0; r < outers.size() && !inside; ++r) inside = inside_closed_region(q, outers[r], holes[r]);
+    if (!inside) continue;
     ans.found = true;
     ans.height = keys[idx];
     ans.c = {CGAL::to_double(c.x()), CGAL::to_double(c.y())};

@@ -1,9 +1,9 @@
 // A brute-force exact oracle for the gravity heuristic (Torres §4.1): every pair of
 // sources (all boundary segments, all particles, no distance filter), their loci built
 // independently of afpack (CGAL convex hull of the pairwise vertex differences, Epeck),
-// the loci boundaries intersected edge by edge, and each point validated by CGAL's
-// regularized Boolean operations: the polygon's interior meets no particle's and it lies
-// in the closed domain.
+// the loci boundaries intersected edge by edge, and each point validated exactly
+// (exact_convex.h, separating axes): the polygon's interior meets no particle's and it
+// lies in the closed domain.
 #pragma once
 #include <cmath>
 #include <functional>
