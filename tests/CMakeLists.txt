@@ -54,7 +54,7 @@ endfunction()
 afpack_test(test_core core/test_detmath.cpp core/test_distribution.cpp core/test_shape.cpp)
 afpack_test(test_locus geometry/test_locus.cpp)
 afpack_test(test_geometry geometry/test_contact.cpp geometry/test_placement.cpp geometry/test_gjk.cpp
-              geometry/test_exact_convex.cpp)
+            geometry/test_exact_convex.cpp)
 afpack_test(test_scene scene/test_scene_errors.cpp scene/test_domain.cpp)
 afpack_test(test_packing packing/test_verify.cpp packing/test_closed_form.cpp packing/test_room_behind.cpp
             packing/test_stamped_table.cpp)

@@ -32,9 +32,7 @@ int main(int argc, char** argv) {
       for (long i = 0; i < per; ++i) {
         const oracle::Pair p = oracle::make_pair(fam, far, rng);
         oracle::crosscheck(p, c);
-        oracle::EPoly pa, pb;
-        for (const Vec2& q : p.a) pa.push_back(oracle::EPoint(q.x, q.y));
-        for (const Vec2& q : p.b) pb.push_back(oracle::EPoint(q.x, q.y));
+        const oracle::EPoly pa = oracle::exact_polygon(p.a), pb = oracle::exact_polygon(p.b);
         oracle_vs_cgal += CGAL::do_intersect(pa, pb) != oracle::interiors_overlap(pa, pb);
       }
       std::printf("%-20s %9ld %9ld %12ld %12ld %10ld %10.3g\n", (fam + (far ? "_far" : "")).c_str(), c.pairs,

@@ -46,6 +46,12 @@ bool ring_meets_interior(const EPoly& ring, const EPoly& q) {
 
 }  // namespace
 
+EPoly exact_polygon(const std::vector<Vec2>& v) {
+  EPoly p;
+  for (const Vec2& q : v) p.push_back(EPoint(q.x, q.y));
+  return p;
+}
+
 std::vector<EPoint> minkowski_difference_hull(const std::vector<EPoint>& a, const std::vector<Vec2>& b) {
   std::vector<EPoint> pts, hull;
   for (const EPoint& p : a)

@@ -17,6 +17,9 @@ namespace afpack::oracle {
 using EPoint = Exact_kernel::Point_2;
 using EPoly = CGAL::Polygon_2<Exact_kernel>;
 
+/// The polygon of these doubles, exactly.
+EPoly exact_polygon(const std::vector<Vec2>& v);
+
 /// A (+) (-B) for a convex polygon A (or a segment, its two end points) and a convex B:
 /// the convex hull of every a_i - b_j, counter-clockwise, extreme points only.
 std::vector<EPoint> minkowski_difference_hull(const std::vector<EPoint>& a, const std::vector<Vec2>& b);

@@ -112,9 +112,7 @@ double tolerance_band(const Pair& p) {
 }
 
 Exact_truth exact_truth(const Pair& p) {
-  CGAL::Polygon_2<EK> pa, pb;
-  for (const Vec2& q : p.a) pa.push_back(EK::Point_2(q.x, q.y));
-  for (const Vec2& q : p.b) pb.push_back(EK::Point_2(q.x, q.y));
+  const EPoly pa = exact_polygon(p.a), pb = exact_polygon(p.b);
   Exact_truth t;
   t.interiors_overlap = interiors_overlap(pa, pb);
   if (t.interiors_overlap) {

@@ -16,12 +16,6 @@ using Pt = K::Point_2;
 using Seg = K::Segment_2;
 using Poly = CGAL::Polygon_2<K>;
 
-Poly ring_poly(const std::vector<Vec2>& r) {
-  Poly p;
-  for (const Vec2& v : r) p.push_back(Pt(v.x, v.y));
-  return p;
-}
-
 void intersections(const std::vector<Pt>& l1, const std::vector<Pt>& l2, std::vector<Pt>& out) {
   for (std::size_t i = 0; i < l1.size(); ++i) {
     const Seg s1(l1[i], l1[(i + 1) % l1.size()]);
@@ -88,14 +82,14 @@ Gravity_answer best_valid_position(const Domain& domain, const std::vector<std::
   std::vector<Poly> outers;
   std::vector<std::vector<Poly>> holes;
   for (const Region& rg : domain.regions) {
-    outers.push_back(ring_poly(rg.outer));
+    outers.push_back(exact_polygon(rg.outer));
     holes.emplace_back();
-    for (const Ring& h : rg.holes) holes.back().push_back(ring_poly(h));
+    for (const Ring& h : rg.holes) holes.back().push_back(exact_polygon(h));
   }
   std::vector<Poly> parts;
   std::vector<std::pair<Vec2, Vec2>> boxes;
   for (const auto& p : particles) {
-    parts.push_back(ring_poly(p));
+    parts.push_back(exact_polygon(p));
     Vec2 lo = p[0], hi = p[0];
     for (const Vec2& v : p) lo = {std::min(lo.x, v.x), std::min(lo.y, v.y)}, hi = {std::max(hi.x, v.x), std::max(hi.y, v.y)};
     boxes.push_back({lo, hi});
