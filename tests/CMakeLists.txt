@@ -33,8 +33,7 @@ if(TARGET afpack)
 endif()
 # Test executables whose name is in AFPACK_SLOW_TESTS get the label "slow" (left out of
 # the sanitized run). That run never executes them, so its build (tools/test configures it
-# with AFPACK_BUILD_SLOW_TESTS=OFF) does not compile them either: under ASan the gravity
-# oracle alone took a sixth of the sanitized build on the CI machine.
+# with AFPACK_BUILD_SLOW_TESTS=OFF) does not compile them either.
 set(AFPACK_SLOW_TESTS test_completeness test_gravity_oracle)
 function(afpack_test name)
   if(name IN_LIST AFPACK_SLOW_TESTS AND NOT AFPACK_BUILD_SLOW_TESTS)
