@@ -1,5 +1,5 @@
 // Issue 8's last target, run by hand, never by ctest:
-//   build/tools/bench_holes [--room-at-end] [pairs=15] [holes=data/bench_holes300.json] [box=data/bench_box200.json]
+//   build/tools/bench_holes [--room-at-end] [--no-verify] [pairs=15] [holes=data/bench_holes300.json] [box=data/bench_box200.json]
 // The cost per particle of packing a domain with many fine curved holes against a plain
 // box of the same size (target: within 2x). Both scenes are packed in this process, in
 // alternating pairs (the machine's drift hits both alike), with the scenes' own method
@@ -12,6 +12,8 @@
 // about 1e-12, see the accuracy table in the README). --room-at-end: the completeness
 // pass's room search all at the end instead of behind the front on the idle core
 // (Pack_params::room_behind; the same packings), to see what it costs the packer.
+// --no-verify: no exact verification (for callgrind, under which Epeck's interval
+// filters fail and the verification takes minutes).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -36,10 +38,11 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool room_at_end = false;
+  bool room_at_end = false, verify = true;
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--room-at-end")) room_at_end = true;
+    else if (!std::strcmp(argv[i], "--no-verify")) verify = false;
     else args.push_back(argv[i]);
   }
   const int pairs = args.size() > 0 ? std::max(1, std::atoi(args[0].c_str())) : 15;
@@ -61,7 +64,7 @@ int main(int argc, char** argv) {
         t[k] = 1e6 * p.stats.time_s / std::max<long>(1, particles[k]);
         us[k].push_back(t[k]);
         tail[k].push_back(1e3 * p.stats.room_time_s);
-        if (r == 0) verified[k] = verify_packing(scenes[k].domain, p.particles.verts, p.particles.first);
+        if (r == 0 && verify) verified[k] = verify_packing(scenes[k].domain, p.particles.verts, p.particles.first);
       }
       ratio.push_back(t[0] / t[1]);
       std::printf("| %d | %.2f | %.2f | %.2f |\n", r + 1, t[0], t[1], t[0] / t[1]);
@@ -74,7 +77,7 @@ int main(int argc, char** argv) {
                   "median %.2f ms)\n",
                   (k ? box_path : holes_path).c_str(), particles[k], *std::min_element(us[k].begin(), us[k].end()),
                   median(us[k]), median(tail[k]));
-    for (int k = 0; k < 2; ++k)
+    for (int k = 0; k < 2 && verify; ++k)
       std::printf("%s, exact verification: %s (%ld overlapping pairs, max penetration %.2g)\n", scenes[k].path.c_str(),
                   verified[k].certified() ? "certified" : "NOT certified", verified[k].overlapping_pairs,
                   verified[k].max_penetration);
