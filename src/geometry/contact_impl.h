@@ -33,13 +33,6 @@ int separating_axis(const A& a, int na, const B& b, int nb) {
   return best;
 }
 
-template <class K>
-int separating_axis(const typename K::Point_2* a, int na, const typename K::Point_2* b, int nb) {
-  auto pa = [a](int i) -> const typename K::Point_2& { return a[i]; };
-  auto pb = [b](int j) -> const typename K::Point_2& { return b[j]; };
-  return separating_axis<K>(pa, na, pb, nb);
-}
-
 // Both SAT passes of polygon_contact (below) over vertex accessors.
 template <class K, class A, class B>
 Contact_state contact_of(const A& a, int na, const B& b, int nb) {
