@@ -1,8 +1,5 @@
 #include "gravity_oracle.h"
 
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Polygon_2.h>
-
 #include <algorithm>
 
 #include "exact_convex.h"
@@ -11,10 +8,9 @@ namespace afpack::oracle {
 
 namespace {
 
-using K = CGAL::Exact_predicates_exact_constructions_kernel;
-using Pt = K::Point_2;
-using Seg = K::Segment_2;
-using Poly = CGAL::Polygon_2<K>;
+using Pt = EPoint;  // exact_convex.h's Epeck points and polygons
+using Seg = Exact_kernel::Segment_2;
+using Poly = EPoly;
 
 void intersections(const std::vector<Pt>& l1, const std::vector<Pt>& l2, std::vector<Pt>& out) {
   for (std::size_t i = 0; i < l1.size(); ++i) {
