@@ -134,13 +134,23 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
         tol::collinear_rel * (b.xmax() - b.xmin() + b.ymax() - b.ymin() + std::fabs(b.xmin()) + std::fabs(b.ymin()));
     return CGAL::Bbox_2(b.xmin() - g, b.ymin() - g, b.xmax() + g, b.ymax() + g);
   };
+  // No l2 edge's grow exceeds gmax (each term of grow's sum is at most the whole
+  // locus's; rounding is monotone): an edge whose box grown by gmax misses all1 misses it
+  // grown by its own, which is then not computed (most of a hole piece's 70 edges).
+  const double gmax = 2 * tol::collinear_rel *
+                      (all2.xmax() - all2.xmin() + all2.ymax() - all2.ymin() +
+                       std::max(std::fabs(all2.xmin()), std::fabs(all2.xmax())) +
+                       std::max(std::fabs(all2.ymin()), std::fabs(all2.ymax())));
   all1 = grow(all1);
   all2 = grow(all2);
   // Boxes grown by 1e-12 of their size and position, so that nearly collinear edges a
   // few ulps apart still meet the box test.
   for (int j = 0; j < m; ++j) {
     const int j1 = next_index(j, m);
-    const CGAL::Bbox_2 b = grow(l2[j].bbox() + l2[j1].bbox());
+    const CGAL::Bbox_2 e = l2[j].bbox() + l2[j1].bbox();
+    if (!CGAL::do_overlap(CGAL::Bbox_2(e.xmin() - gmax, e.ymin() - gmax, e.xmax() + gmax, e.ymax() + gmax), all1))
+      continue;
+    const CGAL::Bbox_2 b = grow(e);
     // An edge outside the other locus's box, or wholly left of the side line, is skipped.
     if (CGAL::do_overlap(b, all1) && !(code(l2, left2, j) & code(l2, left2, j1))) box2.push_back({j, b});
   }
