@@ -212,6 +212,11 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<int> m_seg_active;  // per segment: active chunks
   std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
   std::vector<char> m_pactive;
+  // Per particle: no boundary segment within its radius plus the largest diameter in the
+  // lists (a visit's reach for walls), so its visits skip the segment grid (3 % of a
+  // gravity run in a box, most of whose particles are far from the walls).
+  std::vector<char> m_walls_far;
+  double m_rmax_list = 0;  // the largest circumradius in the lists
   // The active particles only, in the engine grid's cells and order: a source's partner
   // search skips the retired ones (most of a density cluster's inside) without a visit.
   Particle_grid m_active;
@@ -570,9 +575,11 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
           if (m_density || m_visited[j] == m_stamp) partner(j);
         });
       }
-      near_segments(c, rq, m_near);
-      for (int s : m_near)
-        if (m_seg_active[s]) evaluate(sid, wall_elem(s), q);
+      if (!m_walls_far[sid]) {
+        near_segments(c, rq, m_near);
+        for (int s : m_near)
+          if (m_seg_active[s]) evaluate(sid, wall_elem(s), q);
+      }
     } else {
       const Chunk& ch = m_chunks[-1 - sid];
       const Vec2 mid = 0.5 * (ch.a + ch.b);
@@ -634,6 +641,11 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     m_space_amin.push_back(-1);
   }
   m_visited.push_back(0);
+  {
+    // A margin for the distance's rounding (of the coordinates' magnitude too).
+    const double reach = ps.radius[id] + 2 * m_rmax_list, margin = 1e-9 * (reach + m_dom_mag);
+    m_walls_far.push_back(m_loc->distance(ps.center[id], 2 * reach) > reach + margin);
+  }
   m_near_stamp_p.push_back(0);
   for (Tier& t : m_tiers) {
     t.pkey.push_back(lowest - m_reach - m_tie);
@@ -661,6 +673,7 @@ Packing Heuristic_packer<K>::run() {
   // Walls in chunks of at most 2 R_max.
   double rmax = 0;
   for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
+  m_rmax_list = rmax;
   m_seg_active.assign(m_segs.size(), 0);
   m_near_stamp_s.assign(m_segs.size(), 0);
   m_tiers.assign(1, Tier{});
