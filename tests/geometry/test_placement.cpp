@@ -331,6 +331,51 @@ void band_keeps_the_band(long& skipped) {
   }
 }
 
+// Every crossing of two loci, by a scan of all their edge pairs in the same kernel (the
+// independent oracle of the box, grow and side filters that skip pairs): a fine 64-gon
+// (a hole's piece, 70-vertex loci) against particles near it, away from the origin too
+// (the boxes' grow depends on the coordinates' magnitude).
+template <class K>
+void every_crossing_found(long& points) {
+  Rng rng(23);
+  std::vector<typename K::Point_2> la, lb, found;
+  for (int t = 0; t < 300; ++t) {
+    const Vec2 at = rng.below(2) ? Vec2{0, 0} : Vec2{1e4 * rng.uniform01(), -3e3};
+    const bool fine = rng.below(2);
+    const auto pa = instance(fine ? make_regular(64) : make_random_convex(3 + (int)rng.below(8), rng),
+                             fine ? 2.5 : 1.0, 6.28 * rng.uniform01(), at);
+    const double d = (fine ? 2.5 : 0.5) + 1.5 * rng.uniform01(), th = 6.28 * rng.uniform01();
+    const auto pb = instance(make_random_convex(3 + (int)rng.below(8), rng), 0.6 + 0.8 * rng.uniform01(),
+                             6.28 * rng.uniform01(), at + Vec2{d * std::cos(th), d * std::sin(th)});
+    const auto q = instance(make_regular(6), 1 + 0.2 * rng.uniform01(), 6.28 * rng.uniform01(), {0, 0});
+    minkowski_locus<K>(pv(pa), pv(q), la);
+    minkowski_locus<K>(pv(pb), pv(q), lb);
+    if (rng.below(2)) std::swap(la, lb);  // the long locus on either side
+    locus_intersections<K>(la, lb, found);
+    std::set<std::pair<double, double>> got, all;
+    auto key = [](const typename K::Point_2& p) { return std::pair<double, double>{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; };
+    for (const auto& p : found) got.insert(key(p));
+    const std::size_t n = la.size(), m = lb.size();
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < m; ++j) {
+        const typename K::Segment_2 s1(la[i], la[(i + 1) % n]), s2(lb[j], lb[(j + 1) % m]);
+        if (!CGAL::do_intersect(s1, s2)) continue;
+        const auto r = CGAL::intersection(s1, s2);
+        if (const auto* pt = boost::get<typename K::Point_2>(&*r)) all.insert(key(*pt));
+      }
+    EXPECT_EQ(got, all) << "trial " << t;
+    points += static_cast<long>(all.size());
+  }
+}
+
+TEST(Placement, LocusIntersectionsAreEveryEdgeCrossing) {
+  long points = 0;
+  every_crossing_found<Fast_kernel>(points);
+  every_crossing_found<Filtered_kernel>(points);
+  every_crossing_found<EK>(points);
+  EXPECT_GT(points, 1000);  // the loci did cross
+}
+
 TEST(Placement, LocusIntersectionsInABandAreThoseOfTheBand) {
   long skipped = 0;
   band_keeps_the_band<Fast_kernel>(skipped);
