@@ -83,13 +83,15 @@ template <class K>
 bool Placement_engine<K>::in_active_area(Poly_view v, int s) const {
   const Vec2 a = m_segs[s].a, t = m_seg_frame[s].t;
   const double len = m_seg_frame[s].len;
-  double pmin = HUGE_VAL, pmax = -HUGE_VAL;
+  double dmin = HUGE_VAL, dmax = -HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
-    const double p = dot(v[i] - a, t) / len;
-    pmin = std::min(pmin, p);
-    pmax = std::max(pmax, p);
+    const double d = dot(v[i] - a, t);
+    dmin = std::min(dmin, d);
+    dmax = std::max(dmax, d);
   }
-  return !(pmax < 0 || pmin > len);
+  // Two divisions, not one per vertex: a correctly rounded division by len > 0 is
+  // monotone, so the extremes of the quotients are the quotients of the extremes.
+  return !(dmax / len < 0 || dmin / len > len);
 }
 
 // Outside the active area of segment s: the Euclidean gap between the particle and the
