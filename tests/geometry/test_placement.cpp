@@ -292,6 +292,12 @@ TEST(Placement, ReusedLociPlaceAsFreshOnes) {
   EXPECT_GT(reused, 1000);
 }
 
+// A kernel point as the doubles it rounds to (the loci tests compare point sets so).
+template <class P>
+std::pair<double, double> approx_key(const P& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
+
 // locus_intersections with a height band (the gravity heuristic's pairs): every point
 // the unbanded call reports inside the band is reported, bit for bit, and nothing is
 // reported that the unbanded call does not report. Random touching pairs, random bands
@@ -314,10 +320,9 @@ void band_keeps_the_band(long& skipped) {
     band.lo = -2 + 3 * rng.uniform01();
     band.hi = rng.below(4) == 0 ? HUGE_VAL : band.lo + 2 * rng.uniform01();
     locus_intersections<K>(la, lb, banded, &band);
-    auto key = [](const typename K::Point_2& p) { return std::pair<double, double>{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; };
     std::set<std::pair<double, double>> in_all, in_banded;
-    for (const auto& p : all) in_all.insert(key(p));
-    for (const auto& p : banded) in_banded.insert(key(p));
+    for (const auto& p : all) in_all.insert(approx_key(p));
+    for (const auto& p : banded) in_banded.insert(approx_key(p));
     for (const auto& p : in_banded) {
       EXPECT_TRUE(in_all.count(p)) << "trial " << t;
     }
@@ -353,15 +358,14 @@ void every_crossing_found(long& points) {
     if (rng.below(2)) std::swap(la, lb);  // the long locus on either side
     locus_intersections<K>(la, lb, found);
     std::set<std::pair<double, double>> got, all;
-    auto key = [](const typename K::Point_2& p) { return std::pair<double, double>{CGAL::to_double(p.x()), CGAL::to_double(p.y())}; };
-    for (const auto& p : found) got.insert(key(p));
+    for (const auto& p : found) got.insert(approx_key(p));
     const std::size_t n = la.size(), m = lb.size();
     for (std::size_t i = 0; i < n; ++i)
       for (std::size_t j = 0; j < m; ++j) {
         const typename K::Segment_2 s1(la[i], la[(i + 1) % n]), s2(lb[j], lb[(j + 1) % m]);
         if (!CGAL::do_intersect(s1, s2)) continue;
         const auto r = CGAL::intersection(s1, s2);
-        if (const auto* pt = boost::get<typename K::Point_2>(&*r)) all.insert(key(*pt));
+        if (const auto* pt = boost::get<typename K::Point_2>(&*r)) all.insert(approx_key(*pt));
       }
     EXPECT_EQ(got, all) << "trial " << t;
     points += static_cast<long>(all.size());

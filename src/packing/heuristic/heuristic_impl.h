@@ -212,11 +212,11 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<int> m_seg_active;  // per segment: active chunks
   std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
   std::vector<char> m_pactive;
-  // Per particle: no boundary segment within its radius plus the largest diameter in the
-  // lists (a visit's reach for walls), so its visits skip the segment grid (3 % of a
-  // gravity run in a box, most of whose particles are far from the walls).
+  // Per particle: no boundary segment within its radius plus the largest diameter still
+  // to come when it was placed (a visit's reach for walls; that diameter only falls), so
+  // its visits skip the segment grid (3 % of a gravity run in a box, most of whose
+  // particles are far from the walls).
   std::vector<char> m_walls_far;
-  double m_rmax_list = 0;  // the largest circumradius in the lists
   // The active particles only, in the engine grid's cells and order: a source's partner
   // search skips the retired ones (most of a density cluster's inside) without a visit.
   Particle_grid m_active;
@@ -643,7 +643,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   m_visited.push_back(0);
   {
     // A margin for the distance's rounding (of the coordinates' magnitude too).
-    const double reach = ps.radius[id] + 2 * m_rmax_list, margin = 1e-9 * (reach + m_dom_mag);
+    const double reach = ps.radius[id] + 2 * m_reach, margin = 1e-9 * (reach + m_dom_mag);
     m_walls_far.push_back(m_loc->distance(ps.center[id], 2 * reach) > reach + margin);
   }
   m_near_stamp_p.push_back(0);
@@ -673,7 +673,6 @@ Packing Heuristic_packer<K>::run() {
   // Walls in chunks of at most 2 R_max.
   double rmax = 0;
   for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
-  m_rmax_list = rmax;
   m_seg_active.assign(m_segs.size(), 0);
   m_near_stamp_s.assign(m_segs.size(), 0);
   m_tiers.assign(1, Tier{});
