@@ -118,22 +118,64 @@ int Domain_locator::side(Vec2 p) const {
 }
 
 double Domain_locator::distance(Vec2 p, double limit) const {
-  // In growing discs, the same minimum: the nearest segment is usually near, and a disc
-  // as wide as the domain visits every segment (19 200 in the 300-hole domain: 40 us a
-  // call, and verifying one particle there took 1.1 s in the empty-disc search).
-  auto within = [&](double r) {
-    double best = r;
-    const double cells = std::pow(std::min(2 * r, m_diam) / m_grid.index().side() + 2, 2);
-    if (cells > static_cast<double>(m_segs.size())) {  // a box wider than there are segments
-      for (const auto& s : m_segs) best = std::min(best, segment_distance(p, s.a, s.b));
-      return best;
+  // min(limit, the nearest segment's distance), over the same values as a scan of all:
+  // the cells in square rings around p's cell, nearest first. A segment binned in no
+  // cell of the rings scanned lies wholly beyond one side of their block (binning is by
+  // the segment's box), so once the best is within p's distance to the nearest side
+  // that still has cells beyond it, the minimum is found. (Growing boxes of 100 cells
+  // or more per call scanned every segment in them: a ring of 3 000 vertices, 30-60
+  // segments a cell, spent 60 % of a gravity packing here.)
+  // Squared distances: the square root is monotone and correctly rounded, so the root
+  // of the least square is the least root, exactly. A segment whose box is farther than
+  // the best so far by more than the rounding of both distances is skipped unmeasured.
+  const Cell_index& ci = m_grid.index();
+  const double h = ci.side();
+  const int ix = ci.cx(p.x), iy = ci.cy(p.y);
+  // Far above the rounding of the cell edges and of the distances.
+  const double margin = 1e-12 * (std::fabs(p.x) + std::fabs(p.y) + m_diam + std::fabs(m_lo.x) + std::fabs(m_lo.y));
+  double best2 = HUGE_VAL, cut2 = limit < HUGE_VAL ? (limit + margin) * (limit + margin) : HUGE_VAL;
+  auto consider = [&](const Boundary_segment& s) {
+    const double bx = std::max({std::min(s.a.x, s.b.x) - p.x, p.x - std::max(s.a.x, s.b.x), 0.0});
+    const double by = std::max({std::min(s.a.y, s.b.y) - p.y, p.y - std::max(s.a.y, s.b.y), 0.0});
+    if (bx * bx + by * by > cut2) return;
+    const double d2 = norm2(p - nearest_on_segment(p, s.a, s.b));
+    if (d2 < best2) {
+      best2 = d2;
+      const double c = std::sqrt(d2) + margin;
+      cut2 = c * c;
     }
-    m_grid.query(p, r, [&](int s) { best = std::min(best, segment_distance(p, m_segs[s].a, m_segs[s].b)); });
-    return best;
   };
-  for (double r = std::min(limit, 4 * m_grid.index().side());; r = std::min(4 * r, limit)) {
-    const double d = within(r);
-    if (d < r || r >= limit) return d;
+  auto cell = [&](int x, int y) {
+    const int k = ci.cell(x, y);
+    for (const int* it = m_grid.cell_begin(k); it != m_grid.cell_end(k); ++it) consider(m_segs[static_cast<std::size_t>(*it)]);
+  };
+  // min(limit, the least root): limit itself when no segment is nearer.
+  auto result = [&] { return std::min(limit, std::sqrt(best2)); };
+  const std::int64_t cells = ci.cells();
+  for (int k = 0;; ++k) {
+    const int x0 = ix - k, x1 = ix + k, y0 = iy - k, y1 = iy + k;
+    // The ring's cells within the grid.
+    for (int x = std::max(x0, 0); x <= std::min(x1, ci.nx() - 1); ++x) {
+      if (y0 >= 0) cell(x, y0);
+      if (y1 < ci.ny() && y1 != y0) cell(x, y1);
+    }
+    for (int y = std::max(y0 + 1, 0); y <= std::min(y1 - 1, ci.ny() - 1); ++y) {
+      if (x0 >= 0) cell(x0, y);
+      if (x1 < ci.nx() && x1 != x0) cell(x1, y);
+    }
+    // Distance from p to the block's sides that have cells beyond them.
+    double bound = HUGE_VAL;
+    if (x0 > 0) bound = std::min(bound, p.x - (m_lo.x + x0 * h));
+    if (x1 < ci.nx() - 1) bound = std::min(bound, (m_lo.x + (x1 + 1) * h) - p.x);
+    if (y0 > 0) bound = std::min(bound, p.y - (m_lo.y + y0 * h));
+    if (y1 < ci.ny() - 1) bound = std::min(bound, (m_lo.y + (y1 + 1) * h) - p.y);
+    if (bound == HUGE_VAL || result() <= bound - margin) return result();
+    // A block wider than there are segments: scan them all instead.
+    const double next = static_cast<double>(2 * k + 3) * (2 * k + 3);
+    if (next > std::min(static_cast<double>(cells), static_cast<double>(m_segs.size()))) {
+      for (const auto& s : m_segs) consider(s);
+      return result();
+    }
   }
 }
 
