@@ -13,6 +13,23 @@ namespace afpack {
 
 namespace {
 
+// The domain's extent along the gradient's axis, and the band at each end within which a
+// point counts as on that side (relative to the extent, and above the rounding of the
+// coordinates).
+struct Axis_ends {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, tol = 0;
+  template <class Points>
+  Axis_ends(const Points& pts, int axis) {
+    double ext = 0;
+    for (const Vec2& p : pts) {
+      const double c = axis == 0 ? p.x : p.y;
+      lo = std::min(lo, c), hi = std::max(hi, c);
+      ext = std::max({ext, std::abs(p.x), std::abs(p.y)});
+    }
+    tol = 1e-9 * (hi - lo) + 16 * std::numeric_limits<double>::epsilon() * ext;
+  }
+};
+
 class Effective_conductivity : public Effect {
  public:
   Conductivity k;
@@ -22,15 +39,36 @@ class Effective_conductivity : public Effect {
 
   const char* type() const override { return "effective_conductivity"; }
 
+  Input_error no_sides() const {
+    return Input_error(field + ".direction: the domain has no straight sides normal to " + (axis ? "y" : "x") +
+                       " to hold the gradient (needs boundary points at both extremes)");
+  }
+
+  // A boundary segment on each end (both its vertices within the band): the mesh then
+  // has at least those two boundary points there (the domain's vertices are its points,
+  // and the particles lie within the domain's extent). Checked before packing: a circle
+  // or a rotated box would otherwise fail only after the packing and the mesh.
+  void check_domain(const Domain& d) const override {
+    std::vector<Vec2> pts;
+    const std::vector<Boundary_segment> segs = d.segments();
+    for (const auto& s : segs) pts.push_back(s.a);
+    const Axis_ends ends(pts, axis);
+    bool at_lo = false, at_hi = false;
+    for (const auto& s : segs) {
+      const double a = axis == 0 ? s.a.x : s.a.y, b = axis == 0 ? s.b.x : s.b.y;
+      at_lo = at_lo || (a <= ends.lo + ends.tol && b <= ends.lo + ends.tol);
+      at_hi = at_hi || (a >= ends.hi - ends.tol && b >= ends.hi - ends.tol);
+    }
+    if (!at_lo || !at_hi) throw no_sides();
+  }
+
   Effect_result run(const Effect_context& ctx, const std::function<bool(const std::string&)>&) const override {
     const auto t0 = std::chrono::steady_clock::now();
     const Solve_mesh sm = make_solve_mesh(ctx.mesh, refine, field);
     const Mesh& m = sm.mesh();
     auto coord = [&](Vec2 p) { return axis == 0 ? p.x : p.y; };
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo, ext = 0;
-    for (const Vec2& p : m.points) lo = std::min(lo, coord(p)), hi = std::max(hi, coord(p));
-    for (const Vec2& p : m.points) ext = std::max({ext, std::abs(p.x), std::abs(p.y)});
-    const double L = hi - lo, tol = 1e-9 * L + 16 * std::numeric_limits<double>::epsilon() * ext;
+    const Axis_ends ends(m.points, axis);
+    const double lo = ends.lo, hi = ends.hi, L = hi - lo, tol = ends.tol;
     Vem_problem p;
     p.k = sm.per_solve_cell(k.per_cell(ctx));
     p.fixed.assign(m.points.size(), 0);
@@ -41,9 +79,7 @@ class Effective_conductivity : public Effect {
       if (c <= lo + tol) p.fixed[v] = 1, p.g[v] = 0, ++n_lo;
       else if (c >= hi - tol) p.fixed[v] = 1, p.g[v] = L, ++n_hi;
     }
-    if (n_lo < 2 || n_hi < 2)
-      throw Input_error(field + ".direction: the domain has no straight sides normal to " + (axis ? "y" : "x") +
-                        " to hold the gradient (needs boundary points at both extremes)");
+    if (n_lo < 2 || n_hi < 2) throw no_sides();
     const Vem_solution s = solve_vem(m, p);
     double A = 0, q = 0, a_part = 0;
     for (std::size_t c = 0; c < m.cells(); ++c) {

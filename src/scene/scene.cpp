@@ -473,6 +473,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
     for (const auto& sh : p.particles.shapes) shape_names.push_back(sh.name);
     for (std::size_t i = 0; i < es.size(); ++i)
       sc.effects.push_back(parse_effect(es[i], "effects[" + std::to_string(i) + "]", source, shape_names));
+    for (const auto& e : sc.effects) e->check_domain(sc.domain);
   }
   if (o.has("packing_svg")) {
     Obj so = o.sub("packing_svg", {"color", "max_particles"});

@@ -100,3 +100,38 @@ TEST(SceneErrors, TheIssueExampleSceneIsAccepted) {
   EXPECT_EQ(s.params.kernel, Kernel_mode::filtered);
   EXPECT_EQ(s.params.max_particles, 1000000);
 }
+
+// effective_conductivity needs a straight side at each end of its axis; a domain without
+// one is refused when the scene is read (parse_scene packs nothing), naming the field,
+// and one with them is accepted. Domains: a box (both axes), a hexagon with flat top and
+// bottom (y only), a box turned 30 degrees and a 48-gon circle (neither), an L (both).
+TEST(SceneErrors, EffectiveConductivityNeedsStraightSidesBeforePacking) {
+  auto scene = [](const std::string& domain, const char* dir) {
+    return scene_with(domain, std::string(R"j(, "effects": [{"type": "diffusion", "boundary": {"dirichlet": 0}},
+        {"type": "effective_conductivity", "direction": ")j") + dir + "\"}]");
+  };
+  const std::string box = R"j({"type": "rectangle", "width": 10, "height": 6})j";
+  const std::string hexagon = R"j({"wkt": "POLYGON((2 0, 6 0, 8 3.4641016151377544, 6 6.928203230275509, 2 6.928203230275509, 0 3.4641016151377544, 2 0))"})j";
+  const std::string turned = R"j({"wkt": "POLYGON((0 0, 8.660254037844387 5, 5.660254037844387 10.196152422706632, -3 5.196152422706632, 0 0))"})j";
+  const std::string circle = R"j({"type": "circle", "radius": 10, "vertices": 48})j";
+  const std::string ell = R"j({"wkt": "POLYGON((0 0, 10 0, 10 4, 4 4, 4 10, 0 10, 0 0))"})j";
+  struct Case {
+    const std::string& domain;
+    const char* dir;
+    bool ok;
+  };
+  const std::vector<Case> cases = {{box, "x", true},     {box, "y", true},     {hexagon, "y", true},
+                                   {hexagon, "x", false}, {turned, "x", false}, {turned, "y", false},
+                                   {circle, "x", false},  {circle, "y", false}, {ell, "x", true},
+                                   {ell, "y", true}};
+  for (const Case& c : cases) {
+    const std::string e = error_of(scene(c.domain, c.dir));
+    if (c.ok) {
+      EXPECT_EQ(e, "") << c.domain << " " << c.dir;
+    } else {
+      EXPECT_NE(e.find("s.json: effects[1].direction: the domain has no straight sides normal to " + std::string(c.dir)),
+                std::string::npos)
+          << c.domain << " " << c.dir << ": " << e;
+    }
+  }
+}

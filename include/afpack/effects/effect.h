@@ -33,6 +33,9 @@ class Effect {
   virtual const char* type() const = 0;
   /// `wants(name)`: whether the scene's outputs ask for that file.
   virtual Effect_result run(const Effect_context& ctx, const std::function<bool(const std::string&)>& wants) const = 0;
+  /// What the effect needs of the domain, checked when the scene is read (before any
+  /// packing); throws Input_error naming the field.
+  virtual void check_domain(const Domain&) const {}
 };
 
 /// Parses one entry of "effects" (`path` is "effects[i]", `src` the scene file).
