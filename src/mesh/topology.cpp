@@ -553,6 +553,14 @@ Void_cycles trace_voids(const Ring_table& t, const Welded& w, Topology& topo) {
         if (!ray_in_face(topo, face_of, j.m, j.s, j.face)) continue;  // pinched there: next round
         const std::uint32_t p = rb.shoot(j.m, j.s);
         if (p == std::numeric_limits<std::uint32_t>::max()) continue;
+        // A bridge along an edge already there, or one this round already added (the two
+        // rays of two holes meeting): not a cut. The hole is left for the next round
+        // (a swarm of small domain holes among touching particles met the first).
+        bool there = false;
+        for (std::uint32_t i = topo.rot_first[j.m]; i < topo.rot_first[j.m + 1] && !there; ++i)
+          there = topo.target(topo.rot[i]) == p;
+        for (const auto& a : added) there = there || (a.first == j.m && a.second == p) || (a.first == p && a.second == j.m);
+        if (there) continue;
         added.push_back({j.m, p});
       }
     }

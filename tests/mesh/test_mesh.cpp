@@ -181,7 +181,8 @@ INSTANTIATE_TEST_SUITE_P(Scenes, MeshScenes,
                                            Scene_case{"hard/far_offset.json", "closed", 100000},
                                            Scene_case{"hard/c_hole.json", "closed", 100000},
                                            Scene_case{"hard/triangles.json", "open", 100000},
-                                           Scene_case{"hard/slivers.json", "closed", 100000}),
+                                           Scene_case{"hard/slivers.json", "closed", 100000},
+                                           Scene_case{"hard/swarm_holes.json", "open", 500}),
                          [](const ::testing::TestParamInfo<Scene_case>& i) {
                            std::string s = i.param.file.substr(i.param.file.find('/') + 1);
                            s = s.substr(0, s.find('.'));
