@@ -134,7 +134,9 @@ double Domain_locator::distance(Vec2 p, double limit) const {
   // Far above the rounding of the cell edges and of the distances.
   const double margin = 1e-12 * (std::fabs(p.x) + std::fabs(p.y) + m_diam + std::fabs(m_lo.x) + std::fabs(m_lo.y));
   double best2 = HUGE_VAL, cut2 = limit < HUGE_VAL ? (limit + margin) * (limit + margin) : HUGE_VAL;
-  auto consider = [&](const Boundary_segment& s) {
+  // Inlined by force: GCC left it a call per segment (three call sites), a third of a
+  // deep point's scan of a fine ring.
+  auto consider = [&](const Boundary_segment& s) __attribute__((always_inline)) {
     const double bx = std::max({std::min(s.a.x, s.b.x) - p.x, p.x - std::max(s.a.x, s.b.x), 0.0});
     const double by = std::max({std::min(s.a.y, s.b.y) - p.y, p.y - std::max(s.a.y, s.b.y), 0.0});
     if (bx * bx + by * by > cut2) return;
@@ -151,7 +153,6 @@ double Domain_locator::distance(Vec2 p, double limit) const {
   };
   // min(limit, the least root): limit itself when no segment is nearer.
   auto result = [&] { return std::min(limit, std::sqrt(best2)); };
-  const std::int64_t cells = ci.cells();
   for (int k = 0;; ++k) {
     const int x0 = ix - k, x1 = ix + k, y0 = iy - k, y1 = iy + k;
     // The ring's cells within the grid.
@@ -170,9 +171,12 @@ double Domain_locator::distance(Vec2 p, double limit) const {
     if (y0 > 0) bound = std::min(bound, p.y - (m_lo.y + y0 * h));
     if (y1 < ci.ny() - 1) bound = std::min(bound, (m_lo.y + (y1 + 1) * h) - p.y);
     if (bound == HUGE_VAL || result() <= bound - margin) return result();
-    // A block wider than there are segments: scan them all instead.
-    const double next = static_cast<double>(2 * k + 3) * (2 * k + 3);
-    if (next > std::min(static_cast<double>(cells), static_cast<double>(m_segs.size()))) {
+    // Past a quarter as many cells as there are segments, scan the segments instead: a
+    // cell costs about a quarter of a segment, so a point never costs more than about
+    // twice a full scan (a box's four segments: after its own cell and the first ring; a
+    // ring of 30 000 vertices: never, the rings reach it first).
+    const double scanned = static_cast<double>(2 * k + 1) * (2 * k + 1);
+    if (4 * scanned > static_cast<double>(m_segs.size())) {
       for (const auto& s : m_segs) consider(s);
       return result();
     }

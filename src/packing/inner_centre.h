@@ -2,11 +2,10 @@
 // farthest from the boundary (pole of inaccessibility), found by a deterministic
 // coarse-to-fine grid search.
 #pragma once
-#include "afpack/domain/domain.h"
+#include "afpack/domain/locator.h"
 
 namespace afpack::detail {
 
-Vec2 inner_centre(const Domain& d);
-double distance_to_boundary(const std::vector<Boundary_segment>& segs, Vec2 p);
+Vec2 inner_centre(const Domain_locator& loc);
 
 }  // namespace afpack::detail

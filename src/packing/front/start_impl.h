@@ -77,7 +77,7 @@ bool Front_packer<K>::start_front() {
     m_cursor = p1;  // segment P1 -> P0 places P2 (P0, P1, P2 counter-clockwise)
     m_c0 = m_ib_ref;
   } else {  // §3.2.1: three mutually touching particles, P1 -> P2 -> P3 -> P1
-    Vec2 c0 = mode == "seed" ? m_p.seed_point : inner_centre(m_dom);
+    Vec2 c0 = mode == "seed" ? m_p.seed_point : inner_centre(*m_loc);
     if (mode == "seed" && m_loc->side(c0) <= 0)
       throw Input_error("initial_front.seed: the seed point is not inside the domain");
     if (!seed_front(cand, c0)) return false;
