@@ -19,8 +19,9 @@ class Domain_locator {
 
   /// +1 strictly inside, 0 on the boundary, -1 outside: exactly domain_side(d, p).
   int side(Vec2 p) const;
-  /// Distance from p to the nearest boundary segment if it is < limit, else >= limit
-  /// (a value >= limit; the grid is searched within limit only). Double precision.
+  /// min(limit, the distance from p to the nearest boundary segment): the same double as
+  /// a scan of every segment with segment_distance, at a cost that grows with the
+  /// segments near p (the grid is searched in rings, nearest first).
   double distance(Vec2 p, double limit) const;
   /// The smallest limit that distance() can always resolve: the domain's diameter.
   double diameter() const { return m_diam; }
