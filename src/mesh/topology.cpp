@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_set>
 
 #include "afpack/core/error.h"
 #include "afpack/packing/grid.h"
@@ -547,6 +548,7 @@ Void_cycles trace_voids(const Ring_table& t, const Welded& w, Topology& topo) {
       jobs.insert(jobs.end(), side.begin(), side.end());
     }
     std::vector<std::pair<std::uint32_t, std::uint32_t>> added;
+    std::unordered_set<std::uint64_t> added_keys;  // unordered pairs: no scan of `added` per job
     {
       Ray_bridge rb(topo, added);
       for (const Job& j : jobs) {
@@ -559,8 +561,8 @@ Void_cycles trace_voids(const Ring_table& t, const Welded& w, Topology& topo) {
         bool there = false;
         for (std::uint32_t i = topo.rot_first[j.m]; i < topo.rot_first[j.m + 1] && !there; ++i)
           there = topo.target(topo.rot[i]) == p;
-        for (const auto& a : added) there = there || (a.first == j.m && a.second == p) || (a.first == p && a.second == j.m);
-        if (there) continue;
+        const std::uint64_t key = std::uint64_t(std::min(j.m, p)) << 32 | std::max(j.m, p);
+        if (there || !added_keys.insert(key).second) continue;
         added.push_back({j.m, p});
       }
     }
