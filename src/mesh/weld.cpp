@@ -61,6 +61,30 @@ Welded weld(const Ring_table& t, const std::vector<Contact_feature>& f, const st
       if (!direct[v] || same_ring_as_rep || dup) w.rep[v] = v;  // detached: its contacts stay open
     }
   }
+  // Vertices at exactly one point that both kept their own place (their contact re-opened
+  // with a failing ring, or detached above) become one point: that moves nothing, where
+  // two points at one place would give the voids' bridges two targets in one direction.
+  // A ring this makes visit a point twice is bad below.
+  {
+    std::vector<std::uint32_t> same(nv);
+    std::iota(same.begin(), same.end(), 0u);
+    bool any = false;
+    for (const Contact_feature& c : f)
+      if (c.vertex_vertex && w.rep[c.v] == c.v && w.rep[c.w] == c.w && t.pos[c.v].x == t.pos[c.w].x &&
+          t.pos[c.v].y == t.pos[c.w].y) {
+        const std::uint32_t a = find(same, c.v), b = find(same, c.w);
+        if (a != b) same[std::max(a, b)] = std::min(a, b), any = true;
+      }
+    if (any)
+      for (std::uint32_t v = 0; v < nv; ++v) w.rep[v] = find(same, w.rep[v]);
+    for (std::size_t k = 0; any && k < f.size(); ++k) {
+      const Contact_feature& c = f[k];
+      if (c.vertex_vertex && w.rep[c.v] == w.rep[c.w]) {
+        w.used[k] = 1;
+        w.modified[c.ring_v] = w.modified[c.ring_w] = 1;
+      }
+    }
+  }
   for (std::size_t k = 0; k < f.size(); ++k) {
     const Contact_feature& c = f[k];
     if (c.vertex_vertex && allowed(c) && w.rep[c.w] == c.v) {

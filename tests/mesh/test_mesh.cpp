@@ -7,11 +7,13 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Polygon_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <functional>
 #include <set>
 
+#include "afpack/io/wkt.h"
 #include "afpack/mesh/mesh.h"
 #include "afpack/scene/scene.h"
 #include "afpack/verify/verify.h"
@@ -68,15 +70,20 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
     for (const Ring& h : g.holes) domain += exact_twice_area(h);
   }
   EXPECT_EQ(cells, welded_domain) << "cells do not tile the welded domain exactly";
-  // Far from the origin the coordinates resolve only tolerance_floor: the slivers closed
-  // at boundary contacts are that wide.
+  // The slivers closed at boundary contacts are as wide as the welds there (a vertex
+  // moved, or one inserted into an edge at its gap), or far from the origin as wide as
+  // the coordinates resolve (tolerance_floor); no longer than the particles' perimeter.
   double perim = 0;
   for (std::size_t k = 0; k < ps.count(); ++k)
     for (int i = 0; i < ps.poly(k).n; ++i) perim += norm(ps.poly(k)[(i + 1) % ps.poly(k).n] - ps.poly(k)[i]);
-  EXPECT_NEAR(CGAL::to_double(cells) / CGAL::to_double(domain), 1.0,
-              std::max(1e-12, m.tolerance_floor * perim / d.area()));
+  double sliver = std::max(m.tolerance_floor, m.max_vertex_move);
+  for (const Contact& c : m.contacts)
+    if (c.welded && c.j < 0) sliver = std::max(sliver, c.gap);
+  const double domain_slack = std::max(1e-12, sliver * perim / d.area());
+  EXPECT_NEAR(CGAL::to_double(cells) / CGAL::to_double(domain), 1.0, domain_slack);
   // Each particle is one cell with the particle's area (to 1e-12, or to what closing
-  // its contact gaps may add: the largest welded gap times its perimeter); its vertices
+  // its contact gaps may add: the largest welded gap or vertex move times its
+  // perimeter); its vertices
   // are its own plus contact vertices within the tolerance of one of its edges.
   std::vector<double> max_gap(ps.count(), 0);
   for (const Contact& c : m.contacts)
@@ -90,7 +97,10 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
     for (int i = 1; i + 1 < p.n; ++i) pa += cross(p[i] - p[0], p[i + 1] - p[0]);
     double pp = 0;
     for (int i = 0; i < p.n; ++i) pp += norm(p[(i + 1) % p.n] - p[i]);
-    EXPECT_NEAR(m.area[k] / (0.5 * pa), 1.0, std::max({1e-12, m.tolerance_floor * pp / (0.5 * pa), max_gap[k] * pp / (0.5 * pa)}))
+    // A weld moves a vertex by up to max_vertex_move (more than the gap where two
+    // edges touch at one end and are welded at the other).
+    const double moved = std::max(max_gap[k], m.max_vertex_move);
+    EXPECT_NEAR(m.area[k] / (0.5 * pa), 1.0, std::max({1e-12, m.tolerance_floor * pp / (0.5 * pa), moved * pp / (0.5 * pa)}))
         << "particle " << k;
     Vec2 c;
     for (int i = 0; i < p.n; ++i) c = c + p[i];
@@ -148,7 +158,7 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
   // Porosity = 1 - density.
   double pa = 0, va = 0;
   for (std::size_t c = 0; c < m.cells(); ++c) (m.kind[c] == Mesh::particle ? pa : va) += m.area[c];
-  EXPECT_NEAR(va / d.area(), 1 - pa / d.area(), std::max(1e-12, m.tolerance_floor * perim / d.area()));
+  EXPECT_NEAR(va / d.area(), 1 - pa / d.area(), domain_slack);
 }
 
 struct Scene_case {
@@ -168,6 +178,12 @@ TEST_P(MeshScenes, TilesTheDomainWithSimpleCells) {
   check_mesh(m, sc.domain, ps, 1e-9, p.file);
   EXPECT_EQ(m.open_contacts, 0);
   EXPECT_GT(m.contacts.size(), ps.count());  // a front packing touches everywhere
+  // The widest weld allowed: its welds cross more often, and the contacts re-opened
+  // leave particles that touch exactly unwelded (the case of the test above).
+  Mesh_params wide;
+  wide.weld_tolerance = 1e-2;
+  const Mesh w = build_mesh(sc.domain, ps, wide);
+  check_mesh(w, sc.domain, ps, 1e-2, p.file + " at 1e-2");
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, MeshScenes,
@@ -299,6 +315,35 @@ TEST(MeshKnown, FourSquaresByHand) {
     EXPECT_EQ(z[3], 0);
     EXPECT_EQ(z[1], g < 1e-9 ? 3 : 1);
   }
+}
+
+// Eight particles of a certified packing (cut out of a 1 065-particle one) meshed at the
+// largest allowed tolerance, 1e-2: welds of that width cross, so contacts are re-opened
+// (rollbacks), among them those of two triangles sharing a vertex exactly. Left as two
+// points at one place, that vertex gave the void's bridges two targets in one direction
+// ("mesh: internal: a bridge runs along an edge"); it is one point.
+TEST(MeshKnown, AVertexSharedExactlyStaysOnePointWhenItsWeldsReopen) {
+  const std::vector<Ring> rings = parse_wkt_particles(
+      "POLYGON ((8.2348295350466 10.585520082478787, 8.737502906315019 9.020228958358242, 9.257254505906621 9.426480428106611, 8.655964905532839 10.63201717007391, 8.2348295350466 10.585520082478787))\n"
+      "POLYGON ((9.928874432157123 10.40904169630203, 9.360926289378424 11.11667781527576, 8.851622280946362 10.865046323715386, 8.83966489816328 10.847575461692669, 8.74976235217157 10.62083439433491, 8.744191129092517 10.455130767847612, 9.02058608298333 10.011241036949139, 9.583748916994404 9.97094058975333, 9.917616941848596 10.359880757974057, 9.928874432157123 10.40904169630203))\n"
+      "POLYGON ((8.904651446792924 11.54847475427587, 8.179107776740508 10.94637366437238, 8.303218279041168 10.59307080759686, 8.904651446792924 11.54847475427587))\n"
+      "POLYGON ((8.93448666925468 11.360996343002197, 9.309235674177499 11.097549772567382, 9.636399100116426 11.21861615878964, 9.702051308594235 11.764446908887095, 9.110503303538843 11.904637289797652, 8.899626608922617 11.539780837083352, 8.899557652718787 11.529816148129171, 8.92982866660435 11.372347348403403, 8.93448666925468 11.360996343002197))\n"
+      "POLYGON ((9.421162695005219 11.041626145786855, 9.93063251610721 10.67246215705724, 10.174206602261396 10.988219166328712, 9.922635719273572 11.38287122242095, 9.427924144667028 11.098984131365226, 9.421162695005219 11.041626145786855))\n"
+      "POLYGON ((8.662438366022625 12.231781272144769, 8.344037249061408 11.65640505870737, 8.904651446792924 11.54847475427587, 8.662438366022625 12.231781272144769))\n"
+      "POLYGON ((7.912202387400452 11.612965968984348, 7.824115643647868 11.283583961343387, 8.430564028110732 11.155047641229103, 8.48229749816455 11.495455227993242, 8.380503659052978 11.636899819226736, 8.258281196085191 11.702274458810143, 8.058649657007102 11.701734879931944, 7.912202387400452 11.612965968984348))\n"
+      "POLYGON ((7.612426896557617 12.972539183674513, 7.614664169055328 11.57072339696557, 8.429713318849474 11.811228550180427, 7.612426896557617 12.972539183674513))\n",
+      "test");
+  Polygon_list ps;
+  for (const Ring& r : rings) ps.add(r);
+  const Domain d = box_domain(6.612426896557617, 8.020228958358242, 11.174206602261396, 13.972539183674513);
+  ASSERT_TRUE(verify_packing(d, rings).certified());
+  Mesh_params mp;
+  mp.weld_tolerance = 1e-2;
+  const Mesh m = build_mesh(d, ps, mp);
+  check_mesh(m, d, ps, 1e-2, "shared vertex, wide welds");
+  EXPECT_GT(m.rollbacks, 0);  // the path this case is for
+  const Vec2 shared{8.904651446792924, 11.54847475427587};
+  EXPECT_EQ(std::count(m.points.begin(), m.points.end(), shared), 1);
 }
 
 // Filtered (double filters, exact fallback) and exact-only predicates give the same
