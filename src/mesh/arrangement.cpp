@@ -2,7 +2,7 @@
 #include "afpack/mesh/arrangement.h"
 
 #include <CGAL/Arr_extended_dcel.h>
-#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arr_non_caching_segment_traits_2.h>
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Arr_iostream.h>
@@ -29,7 +29,11 @@ std::ostream& operator<<(std::ostream& os, const Face_tag& t) { return os << t.k
 std::istream& operator>>(std::istream& is, Face_tag& t) { return is >> t.kind >> t.id; }
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Traits = CGAL::Arr_segment_traits_2<K>;
+// The non-caching traits: their predicates are the kernel's on the segments' end points,
+// exact with Epick. The caching Arr_segment_traits_2 compares slopes of supporting lines
+// it constructs, inexactly with Epick: two edges leaving a point almost together (welds of
+// 1e-2 make such slivers) were then misordered and the sweep stopped on a precondition.
+using Traits = CGAL::Arr_non_caching_segment_traits_2<K>;
 using Dcel = CGAL::Arr_face_extended_dcel<Traits, Face_tag>;
 using Arr = CGAL::Arrangement_2<Traits, Dcel>;
 using Formatter = CGAL::Arr_face_extended_text_formatter<Arr>;

@@ -246,6 +246,7 @@ void check_crossings(const Ring_table& t, const Welded& w, const Topology& topo,
   std::vector<std::uint32_t> where(t.pos.size(), std::numeric_limits<std::uint32_t>::max());
   for (int r = 0; r < t.boundary_rings; ++r)
     for (std::uint32_t i = w.first[r]; i < w.first[r + 1]; ++i) where[w.verts[i]] = i;
+  std::vector<std::uint32_t> crossed;  // segments (start vertices) found crossed, ascending
   for (const auto& sp : c.segments) {
     const int r = t.ring_of[sp.first], P = sp.second;
     if (!w.modified[P] && !w.modified[r]) continue;
@@ -259,8 +260,13 @@ void check_crossings(const Ring_table& t, const Welded& w, const Topology& topo,
       ring_edges(P, [&](std::uint32_t p, std::uint32_t q) { hit = hit || edges_cross(a, b, p, q); });
       if ((i + 1) % n == end) break;
     }
-    if (hit) bad[P] = 1;
+    if (hit) bad[P] = 1, crossed.push_back(sp.first);
   }
+  // A crossed stretch of the boundary may have been bent by other particles' vertices
+  // welded into it; the boundary is never re-opened, so those particles are (else a
+  // re-opened particle would keep crossing the bent boundary, with nothing left to undo).
+  for (const auto& sp : c.segments)
+    if (w.modified[sp.second] && std::binary_search(crossed.begin(), crossed.end(), sp.first)) bad[sp.second] = 1;
 }
 
 // ---- voids ----------------------------------------------------------------------------

@@ -108,8 +108,14 @@ Welded weld(const Ring_table& t, const std::vector<Contact_feature>& f, const st
   std::vector<Ins> ins;
   for (std::size_t k = 0; k < f.size(); ++k) {
     const Contact_feature& c = f[k];
-    if (c.vertex_vertex || !allowed(c)) continue;
+    if (c.vertex_vertex) continue;
     const std::uint32_t p = w.rep[c.v], a = w.rep[c.w], b = w.rep[t.next(c.w)];
+    // A re-opened ring still takes a vertex lying exactly on its edge, or gives one
+    // lying exactly on another's, when neither has moved: that insertion moves nothing,
+    // and the exact touch left open would count as a crossing again.
+    if (!allowed(c) && !(t.pos[p] == t.pos[c.v] && t.pos[a] == t.pos[c.w] && t.pos[b] == t.pos[t.next(c.w)] &&
+                         exact_orientation(t.pos[a], t.pos[b], t.pos[p]) == 0))
+      continue;
     if (p == a || p == b) {  // already welded to an end point
       w.used[k] = 1;
       continue;

@@ -70,38 +70,41 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
     for (const Ring& h : g.holes) domain += exact_twice_area(h);
   }
   EXPECT_EQ(cells, welded_domain) << "cells do not tile the welded domain exactly";
-  // The slivers closed at boundary contacts are as wide as the welds there (a vertex
-  // moved, or one inserted into an edge at its gap), or far from the origin as wide as
-  // the coordinates resolve (tolerance_floor); no longer than the particles' perimeter.
+  // The welded boundary differs from the domain's by the slivers closed at boundary
+  // contacts: each welded boundary vertex lies within dev_b of the domain's boundary
+  // (dev_b: the largest such distance; boundary vertices never move, particle vertices
+  // welded into its edges bend them), so the areas differ by at most dev_b times the
+  // domain's perimeter; far from the origin, tolerance_floor times the particles'.
   double perim = 0;
   for (std::size_t k = 0; k < ps.count(); ++k)
     for (int i = 0; i < ps.poly(k).n; ++i) perim += norm(ps.poly(k)[(i + 1) % ps.poly(k).n] - ps.poly(k)[i]);
-  double sliver = std::max(m.tolerance_floor, m.max_vertex_move);
-  for (const Contact& c : m.contacts)
-    if (c.welded && c.j < 0) sliver = std::max(sliver, c.gap);
-  const double domain_slack = std::max(1e-12, sliver * perim / d.area());
+  double dperim = 0, dev_b = 0;
+  std::vector<std::pair<Vec2, Vec2>> dsegs;
+  for (const Region& g : d.regions) {
+    auto add = [&](const Ring& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) dsegs.push_back({r[i], r[(i + 1) % r.size()]});
+    };
+    add(g.outer);
+    for (const Ring& h : g.holes) add(h);
+  }
+  for (const auto& sg : dsegs) dperim += norm(sg.second - sg.first);
+  for (std::uint32_t v : m.boundary_verts) {
+    double best = 1e300;
+    for (const auto& sg : dsegs) best = std::min(best, dist_to_segment(m.points[v], sg.first, sg.second));
+    dev_b = std::max(dev_b, best);
+  }
+  const double sliver = std::max(m.tolerance_floor * perim, dev_b * dperim);
+  const double domain_slack = std::max(1e-12, sliver / d.area());
   EXPECT_NEAR(CGAL::to_double(cells) / CGAL::to_double(domain), 1.0, domain_slack);
-  // Each particle is one cell with the particle's area (to 1e-12, or to what closing
-  // its contact gaps may add: the largest welded gap or vertex move times its
-  // perimeter); its vertices
-  // are its own plus contact vertices within the tolerance of one of its edges.
-  std::vector<double> max_gap(ps.count(), 0);
-  for (const Contact& c : m.contacts)
-    if (c.welded) {
-      max_gap[c.i] = std::max(max_gap[c.i], c.gap);
-      if (c.j >= 0) max_gap[c.j] = std::max(max_gap[c.j], c.gap);
-    }
+  // Each particle is one cell with the particle's area (to what its welds may change,
+  // below); its vertices are its own plus contact vertices within the tolerance of one
+  // of its edges.
   for (std::size_t k = 0; k < ps.count(); ++k) {
     const Poly_view p = ps.poly(k);
     double pa = 0;
     for (int i = 1; i + 1 < p.n; ++i) pa += cross(p[i] - p[0], p[i + 1] - p[0]);
     double pp = 0;
     for (int i = 0; i < p.n; ++i) pp += norm(p[(i + 1) % p.n] - p[i]);
-    // A weld moves a vertex by up to max_vertex_move (more than the gap where two
-    // edges touch at one end and are welded at the other).
-    const double moved = std::max(max_gap[k], m.max_vertex_move);
-    EXPECT_NEAR(m.area[k] / (0.5 * pa), 1.0, std::max({1e-12, m.tolerance_floor * pp / (0.5 * pa), moved * pp / (0.5 * pa)}))
-        << "particle " << k;
     Vec2 c;
     for (int i = 0; i < p.n; ++i) c = c + p[i];
     c = (1.0 / p.n) * c;
@@ -109,6 +112,7 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
     for (int i = 0; i < p.n; ++i) r = std::max(r, norm(p[i] - c));
     const double tau = std::max(tau_rel * r, m.tolerance_floor);
     int own = 0;
+    double dev = 0;
     for (std::size_t i = 0; i < m.cell_size(k); ++i) {
       const Vec2 v = m.points[m.cell(k)[i]];
       double best = 1e300;
@@ -118,9 +122,24 @@ void check_mesh(const Mesh& m, const Domain& d, const Polygon_list& ps, double t
         is_own = is_own || norm(v - p[e]) <= tau;
       }
       own += is_own;
+      dev = std::max(dev, best);
       EXPECT_LE(best, 2 * tau) << "particle " << k << " vertex " << i;
     }
     EXPECT_GE(own, p.n) << "particle " << k << " lost a vertex";
+    // The cell's area: moving vertex i by d_i changes a shoelace sum by at most
+    // d_i (|e_i-1| + |e_i|) / 2 to first order, and a vertex inserted dev from an edge
+    // adds at most dev |e| / 2: in all at most (d + dev) * perimeter, plus the second
+    // order n (d + dev)^2 (d: the largest distance from a vertex to the cell's nearest).
+    double moved = 0;
+    for (int e = 0; e < p.n; ++e) {
+      double near = 1e300;
+      for (std::size_t i = 0; i < m.cell_size(k); ++i) near = std::min(near, norm(m.points[m.cell(k)[i]] - p[e]));
+      moved = std::max(moved, near);
+    }
+    const double shift = moved + dev;
+    EXPECT_NEAR(m.area[k] / (0.5 * pa), 1.0,
+                std::max({1e-12, m.tolerance_floor * pp / (0.5 * pa), (shift * pp + p.n * shift * shift) / (0.5 * pa)}))
+        << "particle " << k;
   }
   // Void cells are simple polygons.
   using K = CGAL::Exact_predicates_inexact_constructions_kernel;
