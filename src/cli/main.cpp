@@ -512,7 +512,13 @@ int cmd_pack(int argc, char** argv) {
   if (sc.wants("domain.wkt")) stage.add("domain.wkt", dom_wkt);
   std::vector<int> coordination;
   if (sc.wants_mesh()) {
-    if (!vr.certified()) throw Input_error(sc.path + ": the packing is not certified, so it is not meshed");
+    if (!vr.certified())
+      throw Input_error(sc.path + ": the packing is not certified (" + std::to_string(vr.overlapping_pairs) +
+                        " overlapping pairs, " + std::to_string(vr.outside) + " outside), so it is not meshed" +
+                        (sc.params.kernel == Kernel_mode::fast
+                             ? "; the fast kernel does not certify its placements: use \"kernel\": \"filtered\" (the "
+                               "default) or \"exact\" with the mesh and effects"
+                             : ""));
     Polygon_list pl;
     pl.verts = pk.particles.verts;
     pl.first = pk.particles.first;

@@ -83,6 +83,11 @@ done
 for f in arrangement.txt mesh.vtu mesh.off mesh_veamy.txt mesh_torres.txt contacts.csv mesh.svg; do
   cmp -s "$tmp/om/$f" "$tmp/om2/$f" || { echo "FAIL: $f differs between two identical runs"; fail=1; }
 done
+# The fast kernel does not certify: its 300-hole packing overlaps by ulps (24 pairs, seed
+# 1), so a mesh is refused with the kernel named, and nothing is written.
+sed 's|^{|{"outputs": ["mesh"],|' "$data/bench_holes300.json" > "$tmp/fastmesh.json"
+check fast-mesh 2 'not certified ([1-9][0-9]* overlapping pairs, 0 outside), so it is not meshed; the fast kernel does not certify' "$bin" pack "$tmp/fastmesh.json" --out "$tmp/ofm"
+[ ! -e "$tmp/ofm" ] || { echo "FAIL: a refused mesh wrote $tmp/ofm"; fail=1; }
 sed 's|^{|{"outputs": ["contacts.csv", "particles.wkt"],|' "$tmp/plain.json" > "$tmp/mesh1.json"
 check pack-one-mesh-file 0 "" "$bin" pack "$tmp/mesh1.json" --out "$tmp/om1" --max-particles 100
 [ -s "$tmp/om1/contacts.csv" ] && [ -s "$tmp/om1/particles.wkt" ] && [ ! -e "$tmp/om1/mesh.vtu" ] ||
