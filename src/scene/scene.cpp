@@ -410,6 +410,11 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   p.kernel = parse_kernel_mode(o.str("kernel", "filtered"), source + ": kernel");
   p.seed = static_cast<std::uint64_t>(o.integer("seed", 0, 9007199254740991L, 1));
   p.max_particles = o.integer("max_particles", 1, 100000000L, 1000000);
+  // The front grows around a hole ("auto" with holes, or "hole"): by default the first
+  // hole of the first polygon that has holes (a MULTIPOLYGON's first may have none).
+  int first_holed = 0;
+  while (first_holed + 1 < (int)sc.domain.regions.size() && sc.domain.regions[first_holed].holes.empty()) ++first_holed;
+  p.ib_region = first_holed;
   if (o.has("initial_front")) {
     Obj f = o.sub("initial_front", {"type", "point", "polygon", "hole"});
     p.initial_front = f.str("type", "auto");
@@ -417,7 +422,7 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
       throw Input_error(source + ": initial_front.type: must be auto, center, seed or hole");
     if (p.initial_front == "seed") p.seed_point = f.point("point");
     else if (f.has("point")) throw Input_error(source + ": initial_front.point: only with type \"seed\"");
-    p.ib_region = static_cast<int>(f.integer("polygon", 0, 1000000, 0));
+    p.ib_region = static_cast<int>(f.integer("polygon", 0, 1000000, first_holed));
     p.ib_hole = static_cast<int>(f.integer("hole", 0, 1000000, 0));
     if (p.initial_front == "hole" || p.initial_front == "auto") {
       // Checked here so that a bad index is a scene error, not a packing error.

@@ -182,3 +182,30 @@ TEST(Outputs, FailedRunLeavesThePreviousOutput) {
   }
   EXPECT_EQ(read_file(dir + "/a.txt"), "new");
 }
+
+// A MULTIPOLYGON whose first polygon has no hole and whose second has one: "auto" grows
+// the front around the first hole there (it asked for hole 0 of polygon 0 and stopped
+// with "initial_front: hole 0 of polygon 0 does not exist"). Both polygons are filled
+// (the second by the completeness pass) and the packing is certified.
+TEST(ClosedForm, AutoStartFindsTheFirstPolygonWithAHole) {
+  for (const char* front : {"", R"j(, "initial_front": {"type": "hole"})j"}) {
+    SCOPED_TRACE(front);
+    Scene s = parse_scene(std::string(R"j({"domain": {"wkt": "MULTIPOLYGON(((0 0,12 0,12 10,0 10,0 0)),((20 0,34 0,34 12,20 12,20 0),(25 4,29 4,29 8,25 8,25 4)))"},
+       "particles": {"shapes": [{"type": "regular", "vertices": 6}], "size": {"distribution": "uniform", "min": 0.5, "max": 0.6}})j") +
+                              front + "}",
+                          "t", "");
+    EXPECT_EQ(s.params.ib_region, 1);
+    EXPECT_EQ(s.params.ib_hole, 0);
+    const Packing pk = pack(s.domain, s.params);
+    EXPECT_TRUE(certify(s.domain, pk.particles).certified());
+    double left = 0, right = 0;  // particle area in each polygon
+    for (std::size_t i = 0; i < pk.particles.count(); ++i) {
+      const Poly_view v = pk.particles.poly(i);
+      double a = 0;
+      for (int k = 1; k + 1 < v.n; ++k) a += 0.5 * cross(v[k] - v[0], v[k + 1] - v[0]);
+      (pk.particles.center[i].x < 16 ? left : right) += a;
+    }
+    EXPECT_GT(left / 120, 0.65);
+    EXPECT_GT(right / (168 - 16), 0.65);
+  }
+}
