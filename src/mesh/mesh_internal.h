@@ -24,7 +24,8 @@ struct Welded {
 /// Clusters vertex-vertex features (representative: the lowest vertex id, so boundary
 /// vertices never move; every member within the tolerance of it, one per ring) and
 /// inserts the vertex-edge features into their edges. Features touching a `blocked`
-/// ring stay open.
+/// ring stay open, but for exact touches whose weld moves nothing (vertices at one
+/// point, a vertex exactly on an edge).
 Welded weld(const Ring_table& t, const std::vector<Contact_feature>& f, const std::vector<char>& blocked);
 
 // ---- topology -----------------------------------------------------------------------

@@ -413,7 +413,8 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   // The front grows around a hole ("auto" with holes, or "hole"): by default the first
   // hole of the first polygon that has holes (a MULTIPOLYGON's first may have none).
   int first_holed = 0;
-  while (first_holed + 1 < (int)sc.domain.regions.size() && sc.domain.regions[first_holed].holes.empty()) ++first_holed;
+  for (int r = (int)sc.domain.regions.size() - 1; r >= 0; --r)
+    if (!sc.domain.regions[r].holes.empty()) first_holed = r;
   p.ib_region = first_holed;
   if (o.has("initial_front")) {
     Obj f = o.sub("initial_front", {"type", "point", "polygon", "hole"});
