@@ -2,6 +2,7 @@
 // the domain's low side, u = L on the high side, insulated elsewhere); k_eff is the mean
 // flux over the gradient, reported with the two-phase Hashin-Shtrikman and Wiener bounds.
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -12,6 +13,13 @@
 namespace afpack {
 
 namespace {
+
+std::string short_number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
 
 // The domain's extent along the gradient's axis, and the band at each end within which a
 // point counts as on that side (relative to the extent, and above the rounding of the
@@ -53,13 +61,22 @@ class Effective_conductivity : public Effect {
     const std::vector<Boundary_segment> segs = d.segments();
     for (const auto& s : segs) pts.push_back(s.a);
     const Axis_ends ends(pts, axis);
-    bool at_lo = false, at_hi = false;
+    // Per polygon: a polygon of a MULTIPOLYGON that does not reach both sides carries no
+    // flux (insulated, or held at one side's value) but weighs in the mean: k_eff would
+    // fall below Wiener's lower bound, to 0 for two polygons side by side.
+    std::vector<char> at_lo(d.regions.size(), 0), at_hi(d.regions.size(), 0);
     for (const auto& s : segs) {
       const double a = axis == 0 ? s.a.x : s.a.y, b = axis == 0 ? s.b.x : s.b.y;
-      at_lo = at_lo || (a <= ends.lo + ends.tol && b <= ends.lo + ends.tol);
-      at_hi = at_hi || (a >= ends.hi - ends.tol && b >= ends.hi - ends.tol);
+      at_lo[s.region] |= a <= ends.lo + ends.tol && b <= ends.lo + ends.tol;
+      at_hi[s.region] |= a >= ends.hi - ends.tol && b >= ends.hi - ends.tol;
     }
-    if (!at_lo || !at_hi) throw no_sides();
+    if (d.regions.size() == 1 && (!at_lo[0] || !at_hi[0])) throw no_sides();
+    for (std::size_t r = 0; r < d.regions.size(); ++r)
+      if (!at_lo[r] || !at_hi[r])
+        throw Input_error(field + ".direction: polygon " + std::to_string(r) + " of the domain has no straight side on the " +
+                          (at_lo[r] ? "upper" : "lower") + " end, " + (axis ? "y" : "x") + " = " +
+                          short_number(at_lo[r] ? ends.hi : ends.lo) + ": it would carry no flux between the two ends; every " +
+                          "polygon must span the axis");
   }
 
   Effect_result run(const Effect_context& ctx, const std::function<bool(const std::string&)>&) const override {

@@ -134,4 +134,17 @@ TEST(SceneErrors, EffectiveConductivityNeedsStraightSidesBeforePacking) {
           << c.domain << " " << c.dir << ": " << e;
     }
   }
+  // A MULTIPOLYGON: each polygon must span the axis. Two boxes side by side (the second
+  // shorter) have the domain's two ends along x in different polygons, and along y the
+  // second lacks the top: no flux would cross either, and k_eff came out 0 (x) or below
+  // Wiener's lower bound (y).
+  const std::string two = R"j({"wkt": "MULTIPOLYGON(((0 0,10 0,10 6,0 6,0 0)),((12 0,20 0,20 5,12 5,12 0)))"})j";
+  EXPECT_NE(error_of(scene(two, "x")).find("effects[1].direction: polygon 0 of the domain has no straight side on the upper end, x = 20"),
+            std::string::npos)
+      << error_of(scene(two, "x"));
+  EXPECT_NE(error_of(scene(two, "y")).find("effects[1].direction: polygon 1 of the domain has no straight side on the upper end, y = 6"),
+            std::string::npos)
+      << error_of(scene(two, "y"));
+  const std::string level = R"j({"wkt": "MULTIPOLYGON(((0 0,10 0,10 6,0 6,0 0)),((12 0,20 0,20 6,12 6,12 0)))"})j";
+  EXPECT_EQ(error_of(scene(level, "y")), "");
 }
