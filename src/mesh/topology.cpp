@@ -243,16 +243,23 @@ void check_crossings(const Ring_table& t, const Welded& w, const Topology& topo,
   }
   // Boundary: the welded sub-edges of each candidate segment against the particle.
   if (c.segments.empty()) return;
-  std::vector<std::uint32_t> where(t.pos.size(), std::numeric_limits<std::uint32_t>::max());
+  // Where each input segment starts in its welded ring: by the segment, not by the point,
+  // which two boundary rings touching at a vertex both hold (keyed by the point, the later
+  // ring's place overwrote the earlier's, and a walk along the wrong sub-edges reported
+  // crossings: two polygons of a MULTIPOLYGON sharing a corner).
+  constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::uint32_t> where(t.pos.size(), none);
   for (int r = 0; r < t.boundary_rings; ++r)
-    for (std::uint32_t i = w.first[r]; i < w.first[r + 1]; ++i) where[w.verts[i]] = i;
+    for (std::uint32_t i = w.first[r]; i < w.first[r + 1]; ++i)
+      if (where[w.origin_edge[i]] == none) where[w.origin_edge[i]] = i;
   std::vector<std::uint32_t> crossed;  // segments (start vertices) found crossed, ascending
   for (const auto& sp : c.segments) {
     const int r = t.ring_of[sp.first], P = sp.second;
     if (!w.modified[P] && !w.modified[r]) continue;
+    if (where[sp.first] == none || where[t.next(sp.first)] == none) continue;  // not in a valid boundary ring
     const std::uint32_t b0 = w.first[r], n = w.first[r + 1] - b0;
-    std::uint32_t i = where[w.rep[sp.first]] - b0;
-    const std::uint32_t end = where[w.rep[t.next(sp.first)]] - b0;
+    std::uint32_t i = where[sp.first] - b0;
+    const std::uint32_t end = where[t.next(sp.first)] - b0;
     bool hit = false;
     for (std::uint32_t guard = 0; guard < n && !hit; ++guard, i = (i + 1) % n) {
       if (i == end && guard > 0) break;

@@ -365,6 +365,39 @@ TEST(MeshKnown, AVertexSharedExactlyStaysOnePointWhenItsWeldsReopen) {
   EXPECT_EQ(std::count(m.points.begin(), m.points.end(), shared), 1);
 }
 
+// Two polygons of a MULTIPOLYGON sharing a corner, a particle touching each: the crossing
+// check found where a boundary segment starts in its welded ring by the point, which both
+// rings hold, so it walked the other ring's sub-edges and stopped with "particle 0 cannot
+// be meshed" (from a density packing of 87 particles; these two are enough).
+TEST(MeshKnown, PolygonsSharingACornerMesh) {
+  Domain d = parse_wkt_domain(
+      "MULTIPOLYGON (((0 0, 14.64388745822681 0, 14.64388745822681 19.27919573199408, 0 19.27919573199408, 0 0)), "
+      "((14.64388745822681 0, 35.29404916029064 0, 24.968968309258727 10.862082191857759, 14.64388745822681 0)))",
+      "test");
+  d.validate("test");
+  const std::vector<Ring> rings = parse_wkt_particles(
+      "POLYGON ((14.617771111038298 0.5659533319062361, 14.64388745822681 2.4777946378405513, 12.83368872120799 3.0934242140977086, 11.688808028149715 1.5620629107700115, 12.791431583794985 0, 14.617771111038298 0.5659533319062361))\n"
+      "POLYGON ((8.687529931284148 2.658760425955324, 6.5918174553665 4.812750114448502, 3.8956407557103447 3.485228527398763, 4.3250243915649715 0.510785377309646, 7.286574772392294 3.9968028886505635e-15, 8.687529931284148 2.658760425955324))\n",
+      "test");
+  Polygon_list ps;
+  for (const Ring& r : rings) ps.add(r);
+  ASSERT_TRUE(verify_packing(d, rings).certified());
+  const Mesh m = build_mesh(d, ps);
+  check_mesh(m, d, ps, 1e-9, "two polygons sharing a corner");
+  EXPECT_EQ(m.open_contacts, 0);
+  // No void cell runs through the shared corner from one polygon into the other.
+  const double x_corner = 14.64388745822681;
+  for (std::size_t c = m.particles; c < m.cells(); ++c) {
+    bool left = false, right = false;
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) {
+      const double x = m.points[m.cell(c)[i]].x;
+      left = left || x < x_corner;
+      right = right || x > x_corner;
+    }
+    EXPECT_FALSE(left && right) << "void " << c - m.particles;
+  }
+}
+
 // Filtered (double filters, exact fallback) and exact-only predicates give the same
 // mesh on the same packing, and the contact features agree with a brute-force
 // rational oracle.
