@@ -163,7 +163,18 @@ Topology build_topology(const Ring_table& t, const Welded& w,
                     c = topo.point_of[w.verts[b0 + (i + 2) % n]];
       if (boundary) std::swap(a, c);  // outside cycle: c -> b -> a
       const std::uint32_t h = halfedge(a, b), g = halfedge(b, c);
-      if (h == std::numeric_limits<std::uint32_t>::max() || topo.next(h) != g) bad_point[b] = 1;
+      if (h == std::numeric_limits<std::uint32_t>::max() || g == std::numeric_limits<std::uint32_t>::max()) {
+        bad_point[b] = 1;
+        continue;
+      }
+      if (topo.next(h) == g) continue;
+      // At a point two boundary rings share (polygons of a MULTIPOLYGON touching at a
+      // corner) the outside is one face with the other ring's: between h and g lie that
+      // ring's edges and what is inside it. Fine if the outside continues there: the face
+      // after h, and the one before g, are outside too.
+      const std::uint32_t deg = topo.rot_first[b + 1] - topo.rot_first[b];
+      const std::uint32_t before_g = topo.rot[topo.rot_first[b] + (topo.rot_pos[g] + 1) % deg] ^ 1u;  // next(before_g) == g
+      if (!boundary || topo.owner[topo.next(h)] > outside_of(0) || topo.owner[before_g] > outside_of(0)) bad_point[b] = 1;
     }
   }
   for (std::size_t p = 0; p < np; ++p)

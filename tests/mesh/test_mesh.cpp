@@ -398,6 +398,36 @@ TEST(MeshKnown, PolygonsSharingACornerMesh) {
   }
 }
 
+// Two boxes of a MULTIPOLYGON touching at a corner, a triangle in each with a vertex
+// there: the outside of either box is one face with the other's at that point, so the
+// check that each outside cycle is a face of the rotation system must let it pass
+// through the other box (it failed there, and a certified packing of 499 particles in
+// such a domain "cannot be meshed" at the default tolerance).
+TEST(MeshKnown, PolygonsTouchingAtACornerWithParticlesThere) {
+  Domain d = parse_wkt_domain("MULTIPOLYGON (((0 0, 10 0, 10 10, 0 10, 0 0)), ((10 10, 20 10, 20 20, 10 20, 10 10)))", "test");
+  d.validate("test");
+  const std::vector<Ring> rings = parse_wkt_particles(
+      "POLYGON ((10 10, 11 10.1, 10.5 11, 10 10))\n"
+      "POLYGON ((10 10, 9 9.5, 9.8 9, 10 10))\n",
+      "test");
+  Polygon_list ps;
+  for (const Ring& r : rings) ps.add(r);
+  ASSERT_TRUE(verify_packing(d, rings).certified());
+  const Mesh m = build_mesh(d, ps);
+  check_mesh(m, d, ps, 1e-9, "two boxes touching at a corner");
+  EXPECT_EQ(m.rollbacks, 0);
+  EXPECT_EQ(std::count(m.points.begin(), m.points.end(), Vec2{10, 10}), 1);
+  for (std::size_t c = m.particles; c < m.cells(); ++c) {
+    bool left = false, right = false;
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) {
+      const Vec2 v = m.points[m.cell(c)[i]];
+      left = left || v.x < 10 || v.y < 10;
+      right = right || v.x > 10 || v.y > 10;
+    }
+    EXPECT_FALSE(left && right) << "void " << c - m.particles << " runs through the corner";
+  }
+}
+
 // Filtered (double filters, exact fallback) and exact-only predicates give the same
 // mesh on the same packing, and the contact features agree with a brute-force
 // rational oracle.
