@@ -70,9 +70,16 @@ void check_pair(const Ring& a, const Ring& b, const std::string& an, const std::
                 CGAL::Bounded_side want_b_in_a, const char* rel, bool may_meet) {
   for (std::size_t i = 0; may_meet && i < a.size(); ++i)
     for (std::size_t j = 0; j < b.size(); ++j)
-      if (proper_cross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()]))
+      if (proper_cross(a[i], a[(i + 1) % a.size()], b[j], b[(j + 1) % b.size()])) {
+        const bool along = CGAL::collinear(pt(a[i]), pt(a[(i + 1) % a.size()]), pt(b[j])) &&
+                           CGAL::collinear(pt(a[i]), pt(a[(i + 1) % a.size()]), pt(b[(j + 1) % b.size()]));
+        if (along)  // rings may touch at points only (OGC); a shared piece of edge is one ring
+          throw Input_error(src + ": " + bn + " shares a piece of an edge with " + an + " (edge from vertex " +
+                            std::to_string(j + 1) + " runs along edge from vertex " + std::to_string(i + 1) +
+                            "); rings may touch at points only: merge polygons that share an edge into one");
         throw Input_error(src + ": " + bn + " crosses " + an + " (edge from vertex " + std::to_string(j + 1) +
                           " crosses edge from vertex " + std::to_string(i + 1) + ")");
+      }
   for (std::size_t j = 0; j < b.size(); ++j) {
     const auto s = side_of(a, b[j]);
     if (s == CGAL::ON_BOUNDARY) continue;

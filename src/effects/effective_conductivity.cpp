@@ -73,7 +73,7 @@ class Effective_conductivity : public Effect {
     if (d.regions.size() == 1 && (!at_lo[0] || !at_hi[0])) throw no_sides();
     for (std::size_t r = 0; r < d.regions.size(); ++r)
       if (!at_lo[r] || !at_hi[r])
-        throw Input_error(field + ".direction: polygon " + std::to_string(r) + " of the domain has no straight side on the " +
+        throw Input_error(field + ".direction: polygon " + std::to_string(r + 1) + " of the domain has no straight side on the " +
                           (at_lo[r] ? "upper" : "lower") + " end, " + (axis ? "y" : "x") + " = " +
                           short_number(at_lo[r] ? ends.hi : ends.lo) + ": it would carry no flux between the two ends; every " +
                           "polygon must span the axis");

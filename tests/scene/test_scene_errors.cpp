@@ -57,6 +57,7 @@ TEST(SceneErrors, EachBadSceneNamesItsProblem) {
       {"self-intersecting", scene_with(R"j({"wkt": "POLYGON((0 0, 10 10, 10 0, 0 10, 0 0))"})j"), "outer ring is self-intersecting"},
       {"hole outside", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (20 20, 21 20, 21 21, 20 20))"})j"), "hole 1 vertex 1 lies outside"},
       {"hole crosses outer", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (5 5, 15 5, 15 6, 5 5))"})j"), "hole 1 crosses polygon 1 outer ring"},
+      {"polygons share an edge", scene_with(R"j({"wkt": "MULTIPOLYGON(((0 0, 10 0, 10 10, 0 10, 0 0)), ((10 2, 15 2, 15 8, 10 8, 10 2)))"})j"), "polygon 2 outer ring shares a piece of an edge with polygon 1 outer ring (edge from vertex 4 runs along edge from vertex 2); rings may touch at points only"},
       {"holes cross", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10, 0 0), (2 2, 5 2, 5 5, 2 5, 2 2), (4 4, 7 4, 7 7, 4 7, 4 4))"})j"), "hole 2 crosses polygon 1 hole 1"},
       {"zero area", scene_with(R"j({"wkt": "POLYGON((0 0, 1 1, 2 2, 0 0))"})j"), "zero area"},
       {"nan coordinate", scene_with(R"j({"wkt": "POLYGON((0 0, nan 0, 1 1, 0 0))"})j"), "not a finite number"},
@@ -139,10 +140,10 @@ TEST(SceneErrors, EffectiveConductivityNeedsStraightSidesBeforePacking) {
   // second lacks the top: no flux would cross either, and k_eff came out 0 (x) or below
   // Wiener's lower bound (y).
   const std::string two = R"j({"wkt": "MULTIPOLYGON(((0 0,10 0,10 6,0 6,0 0)),((12 0,20 0,20 5,12 5,12 0)))"})j";
-  EXPECT_NE(error_of(scene(two, "x")).find("effects[1].direction: polygon 0 of the domain has no straight side on the upper end, x = 20"),
+  EXPECT_NE(error_of(scene(two, "x")).find("effects[1].direction: polygon 1 of the domain has no straight side on the upper end, x = 20"),
             std::string::npos)
       << error_of(scene(two, "x"));
-  EXPECT_NE(error_of(scene(two, "y")).find("effects[1].direction: polygon 1 of the domain has no straight side on the upper end, y = 6"),
+  EXPECT_NE(error_of(scene(two, "y")).find("effects[1].direction: polygon 2 of the domain has no straight side on the upper end, y = 6"),
             std::string::npos)
       << error_of(scene(two, "y"));
   const std::string level = R"j({"wkt": "MULTIPOLYGON(((0 0,10 0,10 6,0 6,0 0)),((12 0,20 0,20 6,12 6,12 0)))"})j";
