@@ -365,37 +365,50 @@ TEST(MeshKnown, AVertexSharedExactlyStaysOnePointWhenItsWeldsReopen) {
   EXPECT_EQ(std::count(m.points.begin(), m.points.end(), shared), 1);
 }
 
+// A domain and a packing given as WKT, the packing certified first.
+struct Wkt_packing {
+  Domain d;
+  std::vector<Ring> rings;
+  Polygon_list ps;
+};
+Wkt_packing wkt_packing(const std::string& domain, const std::string& particles) {
+  Wkt_packing w;
+  w.d = parse_wkt_domain(domain, "test");
+  w.d.validate("test");
+  w.rings = parse_wkt_particles(particles, "test");
+  for (const Ring& r : w.rings) w.ps.add(r);
+  EXPECT_TRUE(verify_packing(w.d, w.rings).certified());
+  return w;
+}
+
+// No void cell has vertices on both sides of `side` (< 0 and > 0): none runs from one
+// polygon of the domain into another.
+void expect_voids_on_one_side(const Mesh& m, const std::function<double(Vec2)>& side) {
+  for (std::size_t c = m.particles; c < m.cells(); ++c) {
+    bool below = false, above = false;
+    for (std::size_t i = 0; i < m.cell_size(c); ++i) {
+      const double f = side(m.points[m.cell(c)[i]]);
+      below = below || f < 0;
+      above = above || f > 0;
+    }
+    EXPECT_FALSE(below && above) << "void " << c - m.particles << " runs from one polygon into another";
+  }
+}
+
 // Two polygons of a MULTIPOLYGON sharing a corner, a particle touching each: the crossing
 // check found where a boundary segment starts in its welded ring by the point, which both
 // rings hold, so it walked the other ring's sub-edges and stopped with "particle 0 cannot
 // be meshed" (from a density packing of 87 particles; these two are enough).
 TEST(MeshKnown, PolygonsSharingACornerMesh) {
-  Domain d = parse_wkt_domain(
+  const Wkt_packing w = wkt_packing(
       "MULTIPOLYGON (((0 0, 14.64388745822681 0, 14.64388745822681 19.27919573199408, 0 19.27919573199408, 0 0)), "
       "((14.64388745822681 0, 35.29404916029064 0, 24.968968309258727 10.862082191857759, 14.64388745822681 0)))",
-      "test");
-  d.validate("test");
-  const std::vector<Ring> rings = parse_wkt_particles(
       "POLYGON ((14.617771111038298 0.5659533319062361, 14.64388745822681 2.4777946378405513, 12.83368872120799 3.0934242140977086, 11.688808028149715 1.5620629107700115, 12.791431583794985 0, 14.617771111038298 0.5659533319062361))\n"
-      "POLYGON ((8.687529931284148 2.658760425955324, 6.5918174553665 4.812750114448502, 3.8956407557103447 3.485228527398763, 4.3250243915649715 0.510785377309646, 7.286574772392294 3.9968028886505635e-15, 8.687529931284148 2.658760425955324))\n",
-      "test");
-  Polygon_list ps;
-  for (const Ring& r : rings) ps.add(r);
-  ASSERT_TRUE(verify_packing(d, rings).certified());
-  const Mesh m = build_mesh(d, ps);
-  check_mesh(m, d, ps, 1e-9, "two polygons sharing a corner");
+      "POLYGON ((8.687529931284148 2.658760425955324, 6.5918174553665 4.812750114448502, 3.8956407557103447 3.485228527398763, 4.3250243915649715 0.510785377309646, 7.286574772392294 3.9968028886505635e-15, 8.687529931284148 2.658760425955324))\n");
+  const Mesh m = build_mesh(w.d, w.ps);
+  check_mesh(m, w.d, w.ps, 1e-9, "two polygons sharing a corner");
   EXPECT_EQ(m.open_contacts, 0);
-  // No void cell runs through the shared corner from one polygon into the other.
-  const double x_corner = 14.64388745822681;
-  for (std::size_t c = m.particles; c < m.cells(); ++c) {
-    bool left = false, right = false;
-    for (std::size_t i = 0; i < m.cell_size(c); ++i) {
-      const double x = m.points[m.cell(c)[i]].x;
-      left = left || x < x_corner;
-      right = right || x > x_corner;
-    }
-    EXPECT_FALSE(left && right) << "void " << c - m.particles;
-  }
+  expect_voids_on_one_side(m, [](Vec2 v) { return v.x - 14.64388745822681; });
 }
 
 // Two boxes of a MULTIPOLYGON touching at a corner, a triangle in each with a vertex
@@ -404,28 +417,15 @@ TEST(MeshKnown, PolygonsSharingACornerMesh) {
 // through the other box (it failed there, and a certified packing of 499 particles in
 // such a domain "cannot be meshed" at the default tolerance).
 TEST(MeshKnown, PolygonsTouchingAtACornerWithParticlesThere) {
-  Domain d = parse_wkt_domain("MULTIPOLYGON (((0 0, 10 0, 10 10, 0 10, 0 0)), ((10 10, 20 10, 20 20, 10 20, 10 10)))", "test");
-  d.validate("test");
-  const std::vector<Ring> rings = parse_wkt_particles(
-      "POLYGON ((10 10, 11 10.1, 10.5 11, 10 10))\n"
-      "POLYGON ((10 10, 9 9.5, 9.8 9, 10 10))\n",
-      "test");
-  Polygon_list ps;
-  for (const Ring& r : rings) ps.add(r);
-  ASSERT_TRUE(verify_packing(d, rings).certified());
-  const Mesh m = build_mesh(d, ps);
-  check_mesh(m, d, ps, 1e-9, "two boxes touching at a corner");
+  const Wkt_packing w = wkt_packing("MULTIPOLYGON (((0 0, 10 0, 10 10, 0 10, 0 0)), ((10 10, 20 10, 20 20, 10 20, 10 10)))",
+                                    "POLYGON ((10 10, 11 10.1, 10.5 11, 10 10))\n"
+                                    "POLYGON ((10 10, 9 9.5, 9.8 9, 10 10))\n");
+  const Mesh m = build_mesh(w.d, w.ps);
+  check_mesh(m, w.d, w.ps, 1e-9, "two boxes touching at a corner");
   EXPECT_EQ(m.rollbacks, 0);
   EXPECT_EQ(std::count(m.points.begin(), m.points.end(), Vec2{10, 10}), 1);
-  for (std::size_t c = m.particles; c < m.cells(); ++c) {
-    bool left = false, right = false;
-    for (std::size_t i = 0; i < m.cell_size(c); ++i) {
-      const Vec2 v = m.points[m.cell(c)[i]];
-      left = left || v.x < 10 || v.y < 10;
-      right = right || v.x > 10 || v.y > 10;
-    }
-    EXPECT_FALSE(left && right) << "void " << c - m.particles << " runs through the corner";
-  }
+  // A point of the lower box has x < 10 or y < 10; of the upper one, x > 10 or y > 10.
+  expect_voids_on_one_side(m, [](Vec2 v) { return v.x < 10 || v.y < 10 ? -1.0 : (v.x > 10 || v.y > 10 ? 1.0 : 0.0); });
 }
 
 // Filtered (double filters, exact fallback) and exact-only predicates give the same
