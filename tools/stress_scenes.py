@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Random scenes wider than the ctest generator, packed and checked, by hand.
 
-    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress]
+    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress] [--family touching]
 
 Domains: rectangles of aspect up to 8, circles, regular polygons, stars, C and L shapes,
 annuli, boxes with up to 9 holes (circles, squares, triangles); scales 1e-3 to 1e3 and
@@ -11,7 +11,9 @@ up to 5. Every method; kernels filtered, exact and fast. Each scene is packed wi
 `afpack pack` and reported with its exit code, particles, density, certification and
 room left. A line starts with FAIL where a filtered or exact packing is not certified,
 a front form stopped before max_particles with room left, the density is outside (0, 1),
-or there is no report. Exit 1 if any line failed.
+or there is no report (any error: a mesh that cannot be built is one). Exit 1 if any line
+failed. `--family touching`: MULTIPOLYGONs whose polygons touch at points, meshed (see
+touching_scene).
 """
 import json, math, os, random, subprocess, sys
 
@@ -96,9 +98,47 @@ def scene(R):
     return s
 
 
+def touching_scene(R):
+    """MULTIPOLYGONs whose polygons touch at points (two bugs of the mesh lived there):
+    boxes meeting at a corner, a checkerboard, triangles on a box's corners, a hole
+    touching its outer ring at a vertex; meshed at a weld of 1e-9, 1e-4 or 1e-2, with
+    diffusion solved on the mesh."""
+    w, h = R.uniform(8, 16), R.uniform(8, 16)
+    kind = R.choice(["corner", "tri", "holetouch", "grid"])
+    holes = {}
+    if kind == "corner":
+        regs = [[(0, 0), (w, 0), (w, h), (0, h)], [(w, h), (2 * w, h), (2 * w, 2 * h), (w, 2 * h)]]
+    elif kind == "tri":
+        regs = [[(0, 0), (w, 0), (w, h), (0, h)], [(w, 0), (2 * w, 0), (1.5 * w, 0.8 * h)],
+                [(w, h), (1.6 * w, 1.1 * h), (w, 1.8 * h)]]
+    elif kind == "grid":
+        regs = [[(i * w, j * h), ((i + 1) * w, j * h), ((i + 1) * w, (j + 1) * h), (i * w, (j + 1) * h)]
+                for i in range(3) for j in range(3) if (i + j) % 2 == 0]
+    else:
+        regs = [[(0, 0), (w, 0), (w, h), (0, h)]]
+        holes[0] = [[(w, h / 2), (0.7 * w, 0.4 * h), (0.7 * w, 0.6 * h)]]
+    ring = lambda pts: "(" + ",".join("%.17g %.17g" % p for p in pts + [pts[0]]) + ")"
+    wkt = "MULTIPOLYGON(" + ",".join("(" + ",".join([ring(r)] + [ring(q) for q in holes.get(k, [])]) + ")"
+                                     for k, r in enumerate(regs)) + ")"
+    smin = R.uniform(0.3, 0.8)
+    shape = R.choice([{"type": "regular", "vertices": R.randint(3, 9)},
+                      {"type": "random_convex", "min_vertices": 3, "max_vertices": 8},
+                      {"type": "rectangle", "aspect": R.uniform(1, 3)}])
+    s = {"domain": {"wkt": wkt},
+         "particles": {"shapes": [shape], "size": {"distribution": "uniform", "min": smin, "max": smin * R.choice([1.2, 2, 4])},
+                       "rotation": {"distribution": "uniform", "min": 0, "max": 360}},
+         "method": R.choice(["closed", "open", "gravity", "density"]), "kernel": R.choice(["filtered", "filtered", "exact"])}
+    s["max_particles"] = 100 if s["method"] == "density" else 800
+    s["seed"] = R.randint(1, 10**6)
+    s["effects"] = [{"type": "diffusion", "conductivity": {"particle": 1, "void": 0.1}, "source": "1", "boundary": {"dirichlet": 0}}]
+    s["outputs"] = ["particles.wkt", "mesh"]
+    s["mesh"] = {"weld_tolerance": R.choice([1e-9, 1e-4, 1e-2])}
+    return s
+
+
 def main():
     args = sys.argv[1:]
-    opt = {"--bin": "build/afpack", "--dir": "/tmp/afpack-stress"}
+    opt = {"--bin": "build/afpack", "--dir": "/tmp/afpack-stress", "--family": "default"}
     pos = []
     while args:
         a = args.pop(0)
@@ -112,7 +152,7 @@ def main():
     os.makedirs(opt["--dir"], exist_ok=True)
     failed = 0
     for i in range(count):
-        s = scene(R)
+        s = touching_scene(R) if opt["--family"] == "touching" else scene(R)
         name = "s%d_%03d" % (seed, i)
         path = os.path.join(opt["--dir"], name + ".json")
         out = os.path.join(opt["--dir"], name)
