@@ -405,11 +405,7 @@ int cmd_pack(int argc, char** argv) {
       // heuristics try each polygon of their list once, so a list whose few polygons are
       // all too large for the domain (or for their layers) places none.
       std::string heights;
-      for (const auto& L : sc.params.layers) {
-        char h[32];
-        std::snprintf(h, sizeof h, "%.6g", L.height);
-        heights += (heights.empty() ? "" : ", ") + std::string(h);
-      }
+      for (const auto& L : sc.params.layers) heights += (heights.empty() ? "" : ", ") + message_number(L.height);
       std::snprintf(part, sizeof part,
                     "the %s heuristic placed none of the %ld polygon%s of its list (each is tried once, and none fits%s): "
                     "the domain's inradius is %.6g, %s (smaller particles, a larger domain%s or list_area)",

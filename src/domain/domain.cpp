@@ -104,10 +104,8 @@ void Domain::validate(const std::string& src) {
         // Beyond it CGAL's sweep met an assertion (the fuzzer: coordinates near 1e165).
         const double c = std::max(std::fabs(r[i].x), std::fabs(r[i].y));
         if (c > tol::max_coordinate) {
-          char b[32];
-          std::snprintf(b, sizeof b, "%.6g", c);
           throw Input_error(src + ": polygon " + std::to_string(g) + (k ? " hole " + std::to_string(k - 1) : " outer ring") +
-                            " vertex " + std::to_string(i) + " has a coordinate of " + b +
+                            " vertex " + std::to_string(i) + " has a coordinate of " + message_number(c) +
                             ", beyond +-1e15 where the double filters' error bounds hold (shift or scale the domain)");
         }
       }

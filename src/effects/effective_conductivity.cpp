@@ -2,7 +2,6 @@
 // the domain's low side, u = L on the high side, insulated elsewhere); k_eff is the mean
 // flux over the gradient, reported with the two-phase Hashin-Shtrikman and Wiener bounds.
 #include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <limits>
 
@@ -13,13 +12,6 @@
 namespace afpack {
 
 namespace {
-
-std::string short_number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-
 
 // The domain's extent along the gradient's axis, and the band at each end within which a
 // point counts as on that side (relative to the extent, and above the rounding of the
@@ -75,7 +67,7 @@ class Effective_conductivity : public Effect {
       if (!at_lo[r] || !at_hi[r])
         throw Input_error(field + ".direction: polygon " + std::to_string(r + 1) + " of the domain has no straight side on the " +
                           (at_lo[r] ? "upper" : "lower") + " end, " + (axis ? "y" : "x") + " = " +
-                          short_number(at_lo[r] ? ends.hi : ends.lo) + ": it would carry no flux between the two ends; every " +
+                          message_number(at_lo[r] ? ends.hi : ends.lo) + ": it would carry no flux between the two ends; every " +
                           "polygon must span the axis");
   }
 

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <tuple>
@@ -206,13 +205,11 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
       }
     if (!any) break;
     if (!fresh || round == max_rollbacks) {
-      char tol[32];
-      std::snprintf(tol, sizeof tol, "%g", params.weld_tolerance);
       for (std::size_t r = nb; r < t.rings(); ++r)
         if (bad[r])
           throw Input_error("mesh: particle " + std::to_string(r - nb) +
                             " cannot be meshed: it touches or overlaps a neighbour or the boundary in a way no weld "
-                            "within the tolerance (" + std::string(tol) +
+                            "within the tolerance (" + message_number(params.weld_tolerance) +
                             " of the smaller circumradius) resolves: the packing overlaps (certify it first), or "
                             "the tolerance is too large for it (welds that wide close gaps into crossings; try a "
                             "smaller one, the default is 1e-9)");

@@ -283,8 +283,9 @@ void check_crossings(const Ring_table& t, const Welded& w, const Topology& topo,
   // A crossed stretch of the boundary may have been bent by other particles' vertices
   // welded into it; the boundary is never re-opened, so those particles are (else a
   // re-opened particle would keep crossing the bent boundary, with nothing left to undo).
-  for (const auto& sp : c.segments)
-    if (w.modified[sp.second] && std::binary_search(crossed.begin(), crossed.end(), sp.first)) bad[sp.second] = 1;
+  if (!crossed.empty())
+    for (const auto& sp : c.segments)
+      if (w.modified[sp.second] && std::binary_search(crossed.begin(), crossed.end(), sp.first)) bad[sp.second] = 1;
 }
 
 // ---- voids ----------------------------------------------------------------------------

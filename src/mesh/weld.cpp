@@ -66,12 +66,15 @@ Welded weld(const Ring_table& t, const std::vector<Contact_feature>& f, const st
   // two points at one place would give the voids' bridges two targets in one direction.
   // A ring this makes visit a point twice is bad below.
   {
-    std::vector<std::uint32_t> same(nv);
-    std::iota(same.begin(), same.end(), 0u);
+    std::vector<std::uint32_t> same;  // union-find, allocated at the first such pair (rare)
     bool any = false;
     for (const Contact_feature& c : f)
       if (c.vertex_vertex && w.rep[c.v] == c.v && w.rep[c.w] == c.w && t.pos[c.v].x == t.pos[c.w].x &&
           t.pos[c.v].y == t.pos[c.w].y) {
+        if (same.empty()) {
+          same.resize(nv);
+          std::iota(same.begin(), same.end(), 0u);
+        }
         const std::uint32_t a = find(same, c.v), b = find(same, c.w);
         if (a != b) same[std::max(a, b)] = std::min(a, b), any = true;
       }

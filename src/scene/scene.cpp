@@ -247,12 +247,6 @@ constexpr double min_size_over_coordinates = 1e-10;  // ulp(x) is 2.2e-16 |x|: 1
 constexpr std::size_t max_ring_vertices = 10000000, max_particle_vertices = 1000;
 constexpr double bytes_per_particle = 800, bytes_per_particle_mesh = 1700;  // measured peaks (README)
 
-std::string num_g(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
-}
-
 void check_limits(const Scene& sc, bool max_given) {
   const std::string& src = sc.path;
   double cmax = 0;
@@ -288,8 +282,8 @@ void check_limits(const Scene& sc, bool max_given) {
     amin = std::min(amin, unit_area * d.min * d.min);
   }
   if (smin < min_size_over_coordinates * cmax)
-    throw Input_error(src + ": particles.size: the smallest size " + num_g(smin) + " is below 1e-10 of the largest coordinate (" +
-                      num_g(cmax) + "): the coordinates cannot resolve such particles (shift the domain towards the origin or use larger sizes)");
+    throw Input_error(src + ": particles.size: the smallest size " + message_number(smin) + " is below 1e-10 of the largest coordinate (" +
+                      message_number(cmax) + "): the coordinates cannot resolve such particles (shift the domain towards the origin or use larger sizes)");
   // Memory: the particles the run can place (the limit, or what the area holds at most),
   // times the measured peak per particle, against the machine's memory.
   const double fit = std::min(static_cast<double>(sc.params.max_particles), sc.domain.area() / std::max(amin, 1e-300));
