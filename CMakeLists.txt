@@ -64,7 +64,7 @@ add_library(afpack_core STATIC
   src/geometry/hull.cpp src/geometry/gjk.cpp src/geometry/penetration.cpp src/geometry/kernel_mode.cpp
   src/geometry/instantiate_fast.cpp src/geometry/instantiate_filtered.cpp
   src/geometry/instantiate_exact.cpp
-  src/domain/domain.cpp src/domain/partition.cpp src/domain/locator.cpp src/io/wkt.cpp
+  src/domain/domain.cpp src/domain/partition.cpp src/domain/locator.cpp src/domain/simplify.cpp src/io/wkt.cpp
   src/packing/particle_source.cpp src/packing/grid.cpp src/packing/inner_centre.cpp
   src/packing/particle_set.cpp src/packing/room_behind.cpp src/packing/pack.cpp src/packing/incremental_spaces.cpp
   src/packing/instantiate_fast.cpp src/packing/instantiate_filtered.cpp src/packing/instantiate_exact.cpp

@@ -54,12 +54,12 @@ afpack_test(test_core core/test_detmath.cpp core/test_distribution.cpp core/test
 afpack_test(test_locus geometry/test_locus.cpp)
 afpack_test(test_geometry geometry/test_contact.cpp geometry/test_placement.cpp geometry/test_gjk.cpp
             geometry/test_exact_convex.cpp)
-afpack_test(test_scene scene/test_scene_errors.cpp scene/test_domain.cpp)
+afpack_test(test_scene scene/test_scene_errors.cpp scene/test_domain.cpp scene/test_simplify.cpp)
 afpack_test(test_packing packing/test_verify.cpp packing/test_closed_form.cpp packing/test_room_behind.cpp
             packing/test_stamped_table.cpp)
 afpack_test(test_hard_cases packing/test_hard_cases.cpp)
 afpack_test(test_open_form packing/test_open_form.cpp)
-afpack_test(test_completeness packing/test_completeness.cpp)
+afpack_test(test_completeness packing/test_completeness.cpp packing/test_fine_boundary.cpp)
 afpack_test(test_gravity packing/test_gravity.cpp)
 afpack_test(test_gravity_oracle packing/test_gravity_oracle.cpp)
 if(TARGET test_gravity_oracle)

@@ -454,7 +454,9 @@ int cmd_pack(int argc, char** argv) {
                 {"reseeds", st.reseeds},             {"room_sweeps", st.room_sweeps},
                 {"room_evaluations", st.room_evaluations}, {"room_time_s", st.room_time_s},
                 {"room_background_rounds", st.room_background_rounds},
-                {"room_background_evaluations", st.room_background_evaluations}};
+                {"room_background_evaluations", st.room_background_evaluations},
+                {"boundary_vertices_dropped", st.boundary_vertices_dropped},
+                {"boundary_max_deviation", st.boundary_max_deviation}};
   if (heuristic_method(sc.params.method)) {
     // Torres's efficiency: packed area over the container's (the domain's, or below the
     // last layer's top).
@@ -522,6 +524,9 @@ int cmd_pack(int argc, char** argv) {
     if (!sc.effects.empty()) r["effects"] = nlohmann::ordered_json::object();
     Medium_request q;
     q.domain = &sc.domain, q.particles = &pl, q.mesh = sc.mesh, q.effects = sc.effects;
+    // Particles against a chord of the packing domain are in contact with the stretch of
+    // boundary it replaced (domain/simplify.h).
+    q.mesh.boundary_gap = pk.stats.boundary_max_deviation * (1 + 1e-6);
     q.wants = [&](const std::string& f) { return sc.wants(f); };
     q.shape = &shape, q.shape_names = &names, q.requested = &sc.params.particles, q.gravity = sc.params.gravity;
     q.stats = sc.wants_stats();

@@ -157,8 +157,9 @@ Candidates candidate_pairs(const Ring_table& t, double grow) {
     sg.init(lo, hi, 2 * rmax, segs);
     std::vector<int> seen(segs.size(), -1);
     for (int k = 0; k < nr - nb; ++k) {
-      const Box bk = ring_box(t, k + nb, grow * t.tol[k + nb]);
-      sg.query(centre[k], radius[k] + grow * t.tol[k + nb], [&](int s) {
+      const double tw = std::max(t.tol[k + nb], t.wall_tol);
+      const Box bk = ring_box(t, k + nb, grow * tw);
+      sg.query(centre[k], radius[k] + grow * tw, [&](int s) {
         if (seen[s] == k) return;
         seen[s] = k;
         const Vec2 a = segs[s].first, b = segs[s].second;
@@ -192,7 +193,7 @@ std::vector<Contact_feature> find_features(const Ring_table& t, const Candidates
   for (const auto& sp : c.segments) {
     const std::uint32_t w = sp.first;
     const int P = sp.second;
-    const double tau = t.tol[P], T = tau * tau;
+    const double tau = std::max(t.tol[P], t.wall_tol), T = tau * tau;
     for (std::uint32_t v = t.first[P]; v < t.first[P + 1]; ++v) test_vertex(t, v, w, T, true, out);
     // The segment's start vertex against the particle's edges (its end vertex is the
     // next segment's start).

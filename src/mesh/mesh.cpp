@@ -109,6 +109,8 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   const auto t0 = std::chrono::steady_clock::now();
   if (!(params.weld_tolerance >= 0) || !std::isfinite(params.weld_tolerance))
     throw Input_error("mesh.weld_tolerance: must be a finite number >= 0");
+  if (!(params.boundary_gap >= 0) || !std::isfinite(params.boundary_gap))
+    throw Input_error("mesh: the boundary gap must be a finite number >= 0");
   struct Exact_guard {
     explicit Exact_guard(bool on) { exact_only = on; }
     ~Exact_guard() { exact_only = false; }
@@ -117,6 +119,7 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
   m.weld_tolerance = params.weld_tolerance;
   // Rings: boundary first (domain on the left), then the particles.
   Ring_table t;
+  t.wall_tol = params.boundary_gap;
   for (std::size_t g = 0; g < domain.regions.size(); ++g) {
     const Region& reg = domain.regions[g];
     for (std::size_t k = 0; k <= reg.holes.size(); ++k) {

@@ -440,8 +440,12 @@ Scene parse_scene(const std::string& text, const std::string& source, const std:
   if (p.open_order != "layers" && p.open_order != "lowest")
     throw Input_error(source + ": open_order: must be \"layers\" or \"lowest\"");
   if (o.has("boundary")) {
-    Obj b = o.sub("boundary", {"lambda_l", "lambda_u", "grow_to_touch"});
+    Obj b = o.sub("boundary", {"lambda_l", "lambda_u", "grow_to_touch", "simplify"});
     p.lambda_l = b.has("lambda_l") ? b.positive("lambda_l") : 0;
+    p.boundary_simplify = b.num("simplify", p.boundary_simplify);
+    if (!(p.boundary_simplify >= 0 && p.boundary_simplify <= 0.01))
+      b.fail("simplify: must be in [0, 0.01] (the chords' largest departure from the boundary, in smallest circumradii; 0: off), not " +
+             message_number(p.boundary_simplify));
     p.lambda_u = b.has("lambda_u") ? b.positive("lambda_u") : 0;
     p.grow_to_boundary = b.boolean("grow_to_touch", true);
     const double lo = p.lambda_l > 0 ? p.lambda_l : p.particles.size.min;

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <functional>
 #include <set>
@@ -426,6 +427,59 @@ TEST(MeshKnown, PolygonsTouchingAtACornerWithParticlesThere) {
   EXPECT_EQ(std::count(m.points.begin(), m.points.end(), Vec2{10, 10}), 1);
   // A point of the lower box has x < 10 or y < 10; of the upper one, x > 10 or y > 10.
   expect_voids_on_one_side(m, [](Vec2 v) { return v.x < 10 || v.y < 10 ? -1.0 : (v.x > 10 || v.y > 10 ? 1.0 : 0.0); });
+}
+
+// A fine circle (6 000 vertices) is packed as its chords (domain/simplify.h), so the
+// particles against the wall stop short of it by up to the chords' departure; with that
+// as the boundary gap (as afpack pack sets it) each of them is welded to the wall: a
+// boundary contact for every particle within half the gap, none beyond twice it (a
+// brute-force gap over every segment), each contact's gap within the allowance.
+TEST(MeshKnown, ParticlesAgainstChordsWeldToTheBoundaryTheyReplaced) {
+  std::string wkt = "POLYGON((";
+  for (int i = 0; i <= 6000; ++i) {
+    char b[64];
+    std::snprintf(b, sizeof b, "%s%.17g %.17g", i ? ", " : "", 20 * std::cos(2 * M_PI * (i % 6000) / 6000),
+                  20 * std::sin(2 * M_PI * (i % 6000) / 6000));
+    wkt += b;
+  }
+  const Scene sc = parse_scene(R"({"domain": {"wkt": ")" + wkt + R"x())"}, "particles": {"shapes": [{"type": "regular", "vertices": 6}],)x"
+                               R"( "size": {"distribution": "uniform", "min": 0.8, "max": 1.6}}, "method": "open", "max_particles": 400})",
+                               "t", "");
+  const Packing pk = pack(sc.domain, sc.params);
+  ASSERT_GT(pk.stats.boundary_vertices_dropped, 5000);
+  const double gap = pk.stats.boundary_max_deviation * (1 + 1e-6);
+  const Polygon_list ps = to_list(pk.particles);
+  Mesh_params mp;
+  mp.boundary_gap = gap;
+  const Mesh m = build_mesh(sc.domain, ps, mp), m0 = build_mesh(sc.domain, ps);
+  check_mesh(m, sc.domain, ps, gap / 0.8, "fine circle, boundary gap");
+  std::vector<char> contact(ps.count(), 0);
+  long at0 = 0;
+  for (const Contact& c : m.contacts)
+    if (c.j < 0) {
+      contact[c.i] = 1;
+      EXPECT_LE(c.gap, gap);
+    }
+  for (const Contact& c : m0.contacts) at0 += c.j < 0;
+  const auto segs = sc.domain.segments();
+  long near = 0;
+  for (std::size_t k = 0; k < ps.count(); ++k) {
+    const Poly_view p = ps.poly(k);
+    double g = HUGE_VAL;
+    for (const Boundary_segment& s : segs) {
+      for (int i = 0; i < p.n; ++i) g = std::min(g, dist_to_segment(p[i], s.a, s.b));
+      for (int i = 0; i < p.n; ++i) g = std::min({g, dist_to_segment(s.a, p[i], p[(i + 1) % p.n])});
+    }
+    if (g <= 0.5 * gap) {
+      EXPECT_TRUE(contact[k]) << "particle " << k << " at gap " << g;
+    } else if (g > 2 * gap) {
+      EXPECT_FALSE(contact[k]) << "particle " << k << " at gap " << g;
+    }
+    near += g <= 0.5 * gap;
+  }
+  EXPECT_GE(near, 8);
+  // Without the gap few touch the wall (1 of the 44 welded with it, 2026-12-21).
+  EXPECT_LT(4 * at0, std::count(contact.begin(), contact.end(), 1));
 }
 
 // Filtered (double filters, exact fallback) and exact-only predicates give the same

@@ -36,6 +36,7 @@ struct Ring_table {
   std::vector<std::uint32_t> first{0};  ///< ring r: [first[r], first[r+1])
   std::vector<int> ring_of;             ///< per vertex
   std::vector<double> tol;              ///< per ring: absolute weld tolerance (boundary: +inf)
+  double wall_tol = 0;                  ///< particle-boundary contacts: up to max(tol of the particle, this)
   int boundary_rings = 0;
   std::size_t rings() const { return first.size() - 1; }
   std::uint32_t next(std::uint32_t v) const {

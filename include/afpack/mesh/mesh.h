@@ -18,6 +18,11 @@ namespace afpack {
 struct Mesh_params {
   /// Contact rule: gap <= weld_tolerance * (the smaller particle's circumradius).
   double weld_tolerance = 1e-9;
+  /// Particle-boundary contacts also up to this distance (absolute): afpack pack sets it
+  /// to the packing domain's largest departure from the boundary (Pack_stats::
+  /// boundary_max_deviation), so that a particle placed against a chord that replaced a
+  /// fine stretch of the boundary is welded to that stretch.
+  double boundary_gap = 0;
   /// filtered: double filters with exact fallback; exact: exact predicates only (the
   /// filters' cross-check; same mesh, slower). fast is treated as filtered: a mesh is
   /// always decided exactly.

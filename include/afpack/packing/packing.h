@@ -46,6 +46,10 @@ struct Pack_params {
   /// Alg. 4, branch d1 > 0: grow a particle near the boundary up to lambda_u so that it
   /// touches the boundary (as the paper). Off: only shrink overlapping particles.
   bool grow_to_boundary = true;
+  /// Where the boundary is finer than the particles, runs of its vertices are replaced
+  /// by chords inside the domain (domain/simplify.h) that depart from it by at most this
+  /// times the smallest circumradius (or lambda_l if smaller); 0: off.
+  double boundary_simplify = 1e-3;
   /// Alg. 4's growing skips the placement at lambda_u where the loci of the placement at
   /// the current size show it cannot reach the line, with the same result (false: it
   /// always places; the tests' oracle for that claim).
@@ -126,6 +130,8 @@ struct Pack_stats {
   long deactivated = 0;         ///< heuristics: sources retired (no room near them)
   long sources_visited = 0;     ///< heuristics: sources whose pairs were evaluated
   long key_tiers = 0;           ///< gravity: tiers of source keys, by the clearance their room floors ask for
+  long boundary_vertices_dropped = 0;  ///< boundary vertices the packing domain left out (Pack_params::boundary_simplify)
+  double boundary_max_deviation = 0;   ///< the largest distance of one from the chord that replaced it
   double time_s = 0;
 };
 
