@@ -48,6 +48,8 @@ TEST(SceneErrors, EachBadSceneNamesItsProblem) {
       {"two-gon", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "regular", "vertices": 2}], "size": {"fixed": 1}}})j", "particles.shapes[0].vertices: must be in [3"},
       {"degenerate user polygon", "{\"domain\": " + rect + R"j(, "particles": {"shapes": [{"type": "polygon", "points": [[0,0],[1,1],[2,2]]}], "size": {"fixed": 1}}})j", "degenerate"},
       {"unknown kernel", scene_with(rect, R"j(, "kernel": "approx")j"), "unknown kernel 'approx'"},
+      {"simplify too coarse", scene_with(rect, R"j(, "boundary": {"simplify": 0.5})j"), "boundary: simplify: must be in [0, 0.01]"},
+      {"simplify negative", scene_with(rect, R"j(, "boundary": {"simplify": -1e-3})j"), "not -0.001"},
       {"unknown method", scene_with(rect, R"j(, "method": "sideways")j"), "method: must be"},
       {"missing wkt file", scene_with(R"j({"wkt_file": "/nonexistent/d.wkt"})j"), "/nonexistent/d.wkt: cannot open file"},
       {"wkt unclosed ring", scene_with(R"j({"wkt": "POLYGON((0 0, 10 0, 10 10, 0 10))"})j"), "ring 1 is not closed"},
