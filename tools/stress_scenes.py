@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Random scenes wider than the ctest generator, packed and checked, by hand.
 
-    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress] [--family touching]
+    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress] [--family touching|fine]
 
 Domains: rectangles of aspect up to 8, circles, regular polygons, stars, C and L shapes,
 annuli, boxes with up to 9 holes (circles, squares, triangles); scales 1e-3 to 1e3 and
@@ -13,7 +13,7 @@ room left. A line starts with FAIL where a filtered or exact packing is not cert
 a front form stopped before max_particles with room left, the density is outside (0, 1),
 or there is no report (any error: a mesh that cannot be built is one). Exit 1 if any line
 failed. `--family touching`: MULTIPOLYGONs whose polygons touch at points, meshed (see
-touching_scene).
+touching_scene). `--family fine`: boundaries finer than the particles (see fine_scene).
 """
 import json, math, os, random, subprocess, sys
 
@@ -136,6 +136,70 @@ def touching_scene(R):
     return s
 
 
+def fine_scene(R):
+    """Boundaries finer than the particles, packed as their chords (domain/simplify.h):
+    circles and ellipses of 2 000-20 000 vertices, wiggly and noisy rings (the noise below
+    or above the chords' tolerance), boxes with fine round or star holes, two fine circles
+    touching at a point; scales and offsets as scene(); half of them meshed with
+    diffusion (the particles welded to the wall across the chords' departure)."""
+    sc = R.choice([1, 1, 0.01, 100])
+    off = R.choice([(0, 0), (0, 0), (3e4, -1e4)])
+    T = lambda p: (off[0] + sc * p[0], off[1] + sc * p[1])
+    kind = R.choice(["circle", "ellipse", "wiggly", "noisy", "holes", "touching"])
+    k = R.choice([2000, 6000, 20000]) if kind in ("circle", "ellipse") else R.choice([1500, 4000])
+    rad = R.uniform(12, 25)
+    def ring_of(cx, cy, r, n, ccw, f=None, e=1.0):
+        pts = []
+        for i in range(n):
+            t = 2 * math.pi * i / n
+            rr = r * (1 + (f(t) if f else 0))
+            pts.append((cx + rr * math.cos(t), cy + e * rr * math.sin(t)))
+        return pts if ccw else pts[::-1]
+    polys = []
+    if kind == "circle": polys = [[ring_of(0, 0, rad, k, True)]]
+    elif kind == "ellipse": polys = [[ring_of(0, 0, rad, k, True, e=R.uniform(0.3, 0.8))]]
+    elif kind == "wiggly":
+        a, f = R.uniform(0.001, 0.02), R.randint(5, 40)
+        polys = [[ring_of(0, 0, rad, k, True, lambda t: a * math.sin(f * t))]]
+    elif kind == "noisy":
+        amp = R.choice([1e-6, 1e-5, 1e-4])
+        polys = [[ring_of(0, 0, rad, k, True, lambda t: amp * (2 * R.random() - 1))]]
+    elif kind == "holes":
+        w = 2 * rad
+        outer = [(0, 0), (w, 0), (w, w), (0, w)]
+        hs = []
+        for j in range(R.randint(1, 4)):
+            cx, cy = w * (0.25 + 0.5 * (j % 2)), w * (0.25 + 0.5 * (j // 2))
+            if R.random() < 0.5: hs.append(ring_of(cx, cy, w / 10, R.choice([500, 2000]), False))
+            else:
+                a = R.uniform(0.05, 0.2)
+                hs.append(ring_of(cx, cy, w / 10, 2000, False, lambda t: a * math.sin(5 * t)))
+        polys = [[outer] + hs]
+    else:
+        polys = [[ring_of(0, 0, rad, k, True)], [ring_of(2 * rad, 0, rad, k, True)]]
+        # rotate the second so that the shared point (rad, 0) is not its vertex 0
+        polys[1][0] = polys[1][0][k // 2 + 7:] + polys[1][0][:k // 2 + 7]
+    ring = lambda pts: "(" + ",".join("%.17g %.17g" % T(p) for p in pts + [pts[0]]) + ")"
+    wkt = "MULTIPOLYGON(" + ",".join("(" + ",".join(ring(r) for r in pl) + ")" for pl in polys) + ")"
+    smin = sc * R.uniform(0.6, 1.4)
+    t = R.choice(["regular", "rectangle", "random_convex", "ellipse"])
+    sh = {"type": t}
+    if t == "regular": sh["vertices"] = R.randint(3, 10)
+    elif t == "rectangle": sh["aspect"] = R.uniform(1, 4)
+    elif t == "random_convex": sh.update({"min_vertices": 3, "max_vertices": 8})
+    else: sh.update({"aspect": R.uniform(1.1, 3), "vertices": 16})
+    s = {"domain": {"wkt": wkt},
+         "particles": {"shapes": [sh], "size": {"distribution": "uniform", "min": smin, "max": smin * R.choice([1, 1.5, 3])},
+                       "rotation": {"distribution": "uniform", "min": 0, "max": 360}},
+         "method": R.choice(["closed", "open", "gravity", "density"]), "kernel": R.choice(["filtered", "filtered", "exact", "fast"])}
+    s["max_particles"] = {"density": 80, "gravity": 300}.get(s["method"], 1500)
+    s["seed"] = R.randint(1, 10**6)
+    if R.random() < 0.5 and s["kernel"] != "fast":
+        s["effects"] = [{"type": "diffusion", "conductivity": {"particle": 1, "void": 0.1}, "source": "1", "boundary": {"dirichlet": 0}}]
+        s["outputs"] = ["particles.wkt", "mesh"]
+    return s
+
+
 def main():
     args = sys.argv[1:]
     opt = {"--bin": "build/afpack", "--dir": "/tmp/afpack-stress", "--family": "default"}
@@ -152,7 +216,7 @@ def main():
     os.makedirs(opt["--dir"], exist_ok=True)
     failed = 0
     for i in range(count):
-        s = touching_scene(R) if opt["--family"] == "touching" else scene(R)
+        s = {"touching": touching_scene, "fine": fine_scene}.get(opt["--family"], scene)(R)
         name = "s%d_%03d" % (seed, i)
         path = os.path.join(opt["--dir"], name + ".json")
         out = os.path.join(opt["--dir"], name)
