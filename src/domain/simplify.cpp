@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "afpack/core/error.h"
 #include "afpack/packing/grid.h"
@@ -117,7 +118,7 @@ Simplified_domain simplify_boundary(const Domain& d, double tol, double max_len)
           if (!(std::fabs(den) > 0)) break;
           p = a + (cross(vert(e - 1) - a, w) / den) * u;
           const Vec2 mid = 0.5 * (a + b), away = p - mid;
-          const double nudge = 1e-9 * len + 64 * 2.2e-16 * (std::fabs(p.x) + std::fabs(p.y));
+          const double nudge = 1e-9 * len + 64 * std::numeric_limits<double>::epsilon() * (std::fabs(p.x) + std::fabs(p.y));
           if (!(norm(away) > 0)) break;
           p = p + (nudge / norm(away)) * away;
           if (!(dot(p - a, u) > 0) || !(dot(b - p, w) > 0) || !(norm(p - a) <= max_len) || !(norm(b - p) <= max_len)) break;
