@@ -47,9 +47,11 @@ const char* usage =
     "      violation in the written packing, 2 on bad input. Example:\n"
     "        afpack pack data/default.json --out out/default\n"
     "  afpack mesh --domain D.wkt --particles P.wkt --out DIR [--weld-tolerance T]\n"
-    "              [--kernel filtered|exact]\n"
+    "              [--boundary-gap G] [--kernel filtered|exact]\n"
     "      Verifies the packing file (exit 1 if it is not certified), then meshes particles and voids\n"
-    "      (contacts within T times the smaller particle's circumradius welded; default 1e-9) and writes\n"
+    "      (contacts within T times the smaller particle's circumradius welded; default 1e-9; a particle\n"
+    "      and the boundary also within G, in domain units: give it the pack report's\n"
+    "      stats.boundary_max_deviation for a fine boundary) and writes\n"
     "      DIR/arrangement.txt, mesh.vtu, mesh.off, mesh_veamy.txt, mesh_torres.txt, contacts.csv,\n"
     "      mesh.svg and report.json atomically. Example:\n"
     "        afpack mesh --domain out/domain.wkt --particles out/particles.wkt --out out/mesh\n"
@@ -579,7 +581,7 @@ bool load_certified(const std::string& d, const std::string& p, const char* refu
 }
 
 int cmd_mesh(int argc, char** argv) {
-  const Args a = parse_args(argc, argv, 2, {"--domain", "--particles", "--out", "--weld-tolerance", "--kernel"});
+  const Args a = parse_args(argc, argv, 2, {"--domain", "--particles", "--out", "--weld-tolerance", "--boundary-gap", "--kernel"});
   const std::string *d = a.get("--domain"), *p = a.get("--particles"), *out = a.get("--out");
   if (!d || !p || !out || !a.pos.empty())
     throw Input_error("mesh: expected --domain D.wkt --particles P.wkt --out DIR (see afpack --help)");
@@ -589,6 +591,12 @@ int cmd_mesh(int argc, char** argv) {
     mp.weld_tolerance = std::strtod(t->c_str(), &e);
     if (t->empty() || *e || !(mp.weld_tolerance >= 0) || mp.weld_tolerance > 1e-2)
       throw Input_error("--weld-tolerance: '" + *t + "' is not a number in [0, 0.01]");
+  }
+  if (const auto* g = a.get("--boundary-gap")) {
+    char* e = nullptr;
+    mp.boundary_gap = std::strtod(g->c_str(), &e);
+    if (g->empty() || *e || !(mp.boundary_gap >= 0) || !std::isfinite(mp.boundary_gap))
+      throw Input_error("--boundary-gap: '" + *g + "' is not a finite number >= 0 (domain units)");
   }
   if (const auto* k = a.get("--kernel")) mp.kernel = parse_kernel_mode(*k, "--kernel");
   Staged_output stage(*out);

@@ -104,6 +104,17 @@ done
 check mesh-uncertified 1 "not certified" "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/bad.wkt" --out "$tmp/mbad"
 [ ! -e "$tmp/mbad" ] || { echo "FAIL: mesh of a bad packing wrote $tmp/mbad"; fail=1; }
 check mesh-bad-tol 2 "--weld-tolerance: 'x' is not a number" "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt" --out "$tmp/mt" --weld-tolerance x
+check mesh-bad-gap 2 "--boundary-gap: '-1' is not a finite number >= 0" "$bin" mesh --domain "$tmp/o/domain.wkt" --particles "$tmp/o/particles.wkt" --out "$tmp/mt" --boundary-gap -1
+# A fine circle is packed as its chords; the mesh of the files welds the particles to the
+# wall only when given the pack report's departure as --boundary-gap.
+awk 'BEGIN { printf "{\"domain\": {\"wkt\": \"POLYGON(("; for (i = 0; i <= 4000; i++) printf "%s%.17g %.17g", (i ? ", " : ""), 20 * cos(6.283185307179586 * (i % 4000) / 4000), 20 * sin(6.283185307179586 * (i % 4000) / 4000); printf "))\"}, \"particles\": {\"shapes\": [{\"type\": \"regular\", \"vertices\": 6}], \"size\": {\"distribution\": \"uniform\", \"min\": 0.8, \"max\": 1.6}}, \"method\": \"open\", \"max_particles\": 300}\n" }' > "$tmp/fine.json"
+check fine-pack 0 '"boundary_vertices_dropped": [1-9]' "$bin" pack "$tmp/fine.json" --out "$tmp/of" --json
+gap=$(grep -o '"boundary_max_deviation": [0-9.e-]*' "$tmp/of/report.json" | awk '{ print $2 * 1.000001 }')
+"$bin" mesh --domain "$tmp/of/domain.wkt" --particles "$tmp/of/particles.wkt" --out "$tmp/mf0" > /dev/null 2>&1
+"$bin" mesh --domain "$tmp/of/domain.wkt" --particles "$tmp/of/particles.wkt" --out "$tmp/mf1" --boundary-gap "$gap" > /dev/null 2>&1
+pb0=$(grep -o '"particle_boundary": [0-9]*' "$tmp/mf0/report.json" | awk '{ print $2 }')
+pb1=$(grep -o '"particle_boundary": [0-9]*' "$tmp/mf1/report.json" | awk '{ print $2 }')
+[ -n "$pb0" ] && [ -n "$pb1" ] && [ "$pb1" -gt $((4 * pb0 + 10)) ] || { echo "FAIL: --boundary-gap $gap: particle_boundary $pb0 -> $pb1"; fail=1; }
 check mesh-missing 2 "expected --domain" "$bin" mesh --domain "$tmp/o/domain.wkt" --out "$tmp/mt"
 # The human summary (the default) lists every file written; the default scene writes its plots.
 check summary 0 "certified: yes" "$bin" pack "$data/default.json" --out "$tmp/od"
