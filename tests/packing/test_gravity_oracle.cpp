@@ -45,8 +45,9 @@ void check_against_oracle(const Scene& s, const Packing& pk) {
       src.next(c);
       area += polygon_area(c.view());
       c.shape += layers[li].shape_offset;
-      const bool is_next =
-          k < ps.count() && ps.shape[k] == c.shape && ps.angle_deg[k] == c.angle_deg && ps.size[k] == c.size;
+      // (a rounding repair may have shrunk the placed polygon by a few ulps)
+      const bool is_next = k < ps.count() && ps.shape[k] == c.shape && ps.angle_deg[k] == c.angle_deg &&
+                           ps.size[k] <= c.size && ps.size[k] >= c.size * (1 - 1e-12);
       const long i = entries;
       // Density: the score of c touching the oracle's sources sa and sb (walls first).
       auto score = [&](Vec2 at, int sa, int sb) {
@@ -113,6 +114,28 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneInABox) {
 TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAHoledConcaveDomainWithSlantedGravity) {
   for (const char* method : kMethods) {
     const Scene s = scene(kHoledL, 3, std::string(R"(, "gravity": [1, -2], "method": ")") + method + "\"");
+    const Packing pk = pack(s.domain, s.params);
+    ASSERT_GT(pk.particles.count(), 10u) << method;
+    check_against_oracle(s, pk);
+    EXPECT_TRUE(certified(s, pk)) << method;
+  }
+}
+
+// Two round (convex) holes of 24 segments: pairs of their segments that share no end
+// point are skipped (one_convex_hole); the oracle intersects every pair.
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneAroundRoundHoles) {
+  std::string holes;
+  for (Vec2 c : {Vec2{14, 12}, Vec2{28, 26}}) {
+    holes += ", (";
+    for (int i = 0; i <= 24; ++i) {
+      const double t = -2 * M_PI * (i % 24) / 24;
+      holes += (i ? ", " : "") + std::to_string(c.x + 6 * std::cos(t)) + " " + std::to_string(c.y + 6 * std::sin(t));
+    }
+    holes += ")";
+  }
+  const std::string dom = R"j("domain": {"wkt": "POLYGON((0 0, 40 0, 40 40, 0 40, 0 0))j" + holes + R"j()"})j";
+  for (const char* method : kMethods) {
+    const Scene s = scene(dom, 5, std::string(R"(, "method": ")") + method + "\"");
     const Packing pk = pack(s.domain, s.params);
     ASSERT_GT(pk.particles.count(), 10u) << method;
     check_against_oracle(s, pk);

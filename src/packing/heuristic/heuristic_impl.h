@@ -51,6 +51,7 @@
 
 #include "../engine/engine_impl.h"
 #include "stamped_table.h"
+#include "afpack/geometry/hull.h"
 #include "afpack/geometry/locus.h"
 #include "afpack/packing/incremental_spaces.h"
 #include "afpack/stats/empty_disc.h"
@@ -209,6 +210,17 @@ class Heuristic_packer : Placement_engine<K> {
   double density_score(Poly_view v, int el_a, int el_b);
 
   std::vector<Chunk> m_chunks;
+  // Per wall segment: its hole's index if that hole is strictly convex, else -1. A
+  // convex polygon touching a convex obstacle touches it in one point or along one edge
+  // (the segment between two contact points lies in both), so two segments of one convex
+  // hole that share no end point are never touched together: such a pair is skipped (a
+  // round hole's segments all lie within a polygon's diameter of each other).
+  std::vector<int> m_seg_convex_hole;
+  bool one_convex_hole(int sa, int sb) const {
+    if (m_seg_convex_hole[sa] < 0 || m_seg_convex_hole[sa] != m_seg_convex_hole[sb]) return false;
+    const auto &a = m_seg_pts[sa], &b = m_seg_pts[sb];
+    return !(a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1]);
+  }
   std::vector<int> m_seg_active;  // per segment: active chunks
   std::vector<int> m_seg_chunk;   // chunks of segment s: [m_seg_chunk[s], m_seg_chunk[s + 1])
   std::vector<char> m_pactive;
@@ -285,6 +297,7 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   const std::uint64_t ka = static_cast<std::uint32_t>(std::min(el_a, el_b)),
                       kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
   if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
+  if (el_a <= -10 && el_b <= -10 && one_convex_hole(wall_of(el_a), wall_of(el_b))) return;
   Pair_room* pr = nullptr;
   if (m_density) {
     pr = m_pair_room.insert(ka << 32 | kb).first;
@@ -674,6 +687,17 @@ Packing Heuristic_packer<K>::run() {
   double rmax = 0;
   for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
   m_seg_active.assign(m_segs.size(), 0);
+  // The segments in Domain::segments() order: each region's outer ring, then its holes.
+  int hole = 0;
+  for (const Region& rg : m_dom.regions) {
+    m_seg_convex_hole.insert(m_seg_convex_hole.end(), rg.outer.size(), -1);
+    for (const Ring& r : rg.holes) {
+      const std::vector<Vec2> ccw(r.rbegin(), r.rend());  // holes are CW
+      const bool convex = is_strictly_convex_ccw({ccw.data(), static_cast<int>(ccw.size())});
+      m_seg_convex_hole.insert(m_seg_convex_hole.end(), r.size(), convex ? hole : -1);
+      ++hole;
+    }
+  }
   m_near_stamp_s.assign(m_segs.size(), 0);
   m_tiers.assign(1, Tier{});
   m_tier = 0;
