@@ -121,15 +121,20 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAHoledConcaveDomainWithSlante
   }
 }
 
-// Two round (convex) holes of 24 segments: pairs of their segments that share no end
-// point are skipped (one_convex_hole); the oracle intersects every pair.
-TEST(Heuristics, NoValidPositionBeatsTheChosenOneAroundRoundHoles) {
+// A round hole of 24 segments and a star of 10 (five convex pieces): pairs of segments of
+// one convex piece that share no end point are skipped (one_hole_piece); the oracle
+// intersects every pair. Density's retirement of particles by their spaces' areas failed
+// here (a particle retired that a polygon could still touch, seed 5), and is now off
+// where a hole is not convex.
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneAroundRoundAndStarHoles) {
   std::string holes;
-  for (Vec2 c : {Vec2{14, 12}, Vec2{28, 26}}) {
+  for (int star = 0; star < 2; ++star) {
+    const Vec2 c = star ? Vec2{28, 26} : Vec2{14, 12};
+    const int n = star ? 10 : 24;
     holes += ", (";
-    for (int i = 0; i <= 24; ++i) {
-      const double t = -2 * M_PI * (i % 24) / 24;
-      holes += (i ? ", " : "") + std::to_string(c.x + 6 * std::cos(t)) + " " + std::to_string(c.y + 6 * std::sin(t));
+    for (int i = 0; i <= n; ++i) {
+      const double t = -2 * M_PI * (i % n) / n, r = star && i % 2 ? 3 : 6.5;
+      holes += (i ? ", " : "") + std::to_string(c.x + r * std::cos(t)) + " " + std::to_string(c.y + r * std::sin(t));
     }
     holes += ")";
   }
@@ -141,6 +146,24 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneAroundRoundHoles) {
     check_against_oracle(s, pk);
     EXPECT_TRUE(certified(s, pk)) << method;
   }
+}
+
+// A star-shaped container (the outer ring non-convex at five notches), three seeds.
+TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAStar) {
+  std::string ring = "(";
+  for (int i = 0; i <= 10; ++i) {
+    const double t = 2 * M_PI * (i % 10) / 10 + 0.3, r = i % 2 ? 14 : 30;
+    ring += (i ? ", " : "") + std::to_string(30 + r * std::cos(t)) + " " + std::to_string(30 + r * std::sin(t));
+  }
+  const std::string dom = R"j("domain": {"wkt": "POLYGON()j" + ring + R"j())"})j";
+  for (const char* method : kMethods)
+    for (int seed : {2, 3, 4}) {
+      const Scene s = scene(dom, seed, std::string(R"(, "method": ")") + method + "\"");
+      const Packing pk = pack(s.domain, s.params);
+      ASSERT_GE(pk.particles.count(), 8u) << method;
+      check_against_oracle(s, pk);
+      EXPECT_TRUE(certified(s, pk)) << method;
+    }
 }
 
 TEST(Heuristics, NoValidPositionBeatsTheChosenOneInLayersWithSmallerPolygonsLater) {

@@ -194,6 +194,10 @@ class Heuristic_packer : Placement_engine<K> {
   // one is scheduled.
   // Polygons are counted by m_stamp (one per list entry tried).
   static constexpr unsigned space_test_period = 8;
+  // Only where every hole is convex: around a star-shaped hole the exact oracle found a
+  // valid position touching a particle this test had retired (a space's area is then not
+  // a bound of what fits next to the particle), so density there keeps every particle.
+  bool m_space_retire = false;
   std::vector<unsigned> m_space_next;  // per particle: the polygon from which its next test is due
   std::vector<double> m_space_amin;    // per particle: m_area_min at its last test
   bool space_test_due(int sid) {
@@ -210,14 +214,16 @@ class Heuristic_packer : Placement_engine<K> {
   double density_score(Poly_view v, int el_a, int el_b);
 
   std::vector<Chunk> m_chunks;
-  // Per wall segment: its hole's index if that hole is strictly convex, else -1. A
-  // convex polygon touching a convex obstacle touches it in one point or along one edge
-  // (the segment between two contact points lies in both), so two segments of one convex
-  // hole that share no end point are never touched together: such a pair is skipped (a
-  // round hole's segments all lie within a polygon's diameter of each other).
-  std::vector<int> m_seg_convex_hole;
-  bool one_convex_hole(int sa, int sb) const {
-    if (m_seg_convex_hole[sa] < 0 || m_seg_convex_hole[sa] != m_seg_convex_hole[sb]) return false;
+  // Two wall segments that are edges of one convex piece of a hole (the engine's
+  // hole_piece: the hole itself if convex) and share no end point are never touched
+  // together: a convex polygon touching a convex obstacle touches it in one point or along
+  // one edge (the segment between two contact points lies in both; flush along a third
+  // edge it touches the two at that edge's ends, points its own pairs with them find),
+  // so such a pair is skipped (around a round hole every segment lies within a polygon's
+  // diameter of the others).
+  bool one_hole_piece(int sa, int sb) {
+    const int pa = this->hole_piece(sa);
+    if (pa < 0 || pa != this->hole_piece(sb)) return false;
     const auto &a = m_seg_pts[sa], &b = m_seg_pts[sb];
     return !(a[0] == b[0] || a[0] == b[1] || a[1] == b[0] || a[1] == b[1]);
   }
@@ -297,7 +303,7 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   const std::uint64_t ka = static_cast<std::uint32_t>(std::min(el_a, el_b)),
                       kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
   if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
-  if (el_a <= -10 && el_b <= -10 && one_convex_hole(wall_of(el_a), wall_of(el_b))) return;
+  if (el_a <= -10 && el_b <= -10 && one_hole_piece(wall_of(el_a), wall_of(el_b))) return;
   Pair_room* pr = nullptr;
   if (m_density) {
     pr = m_pair_room.insert(ka << 32 | kb).first;
@@ -555,7 +561,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     // every few polygons: a polygon touching a source lies in one of its spaces, so a
     // source retired late only costs its pairs' candidates, none of them valid, and the
     // packing is the same (its cycles' areas are a walk up a treap per arc).
-    if (m_density && sid >= 0 && space_test_due(sid) && m_spaces.largest_adjacent(m_part_elem[sid]) < m_area_min) {
+    if (m_space_retire && sid >= 0 && space_test_due(sid) && m_spaces.largest_adjacent(m_part_elem[sid]) < m_area_min) {
       if (key_of(sid) == it->first) rekey.push_back({sid, it->first});  // else queued for rekeying above
       key_of(sid) = HUGE_VAL;
       continue;
@@ -687,17 +693,12 @@ Packing Heuristic_packer<K>::run() {
   double rmax = 0;
   for (const auto& L : layers) rmax = std::max(rmax, Particle_source(L.particles, 0).max_radius());
   m_seg_active.assign(m_segs.size(), 0);
-  // The segments in Domain::segments() order: each region's outer ring, then its holes.
-  int hole = 0;
-  for (const Region& rg : m_dom.regions) {
-    m_seg_convex_hole.insert(m_seg_convex_hole.end(), rg.outer.size(), -1);
-    for (const Ring& r : rg.holes) {
-      const std::vector<Vec2> ccw(r.rbegin(), r.rend());  // holes are CW
-      const bool convex = is_strictly_convex_ccw({ccw.data(), static_cast<int>(ccw.size())});
-      m_seg_convex_hole.insert(m_seg_convex_hole.end(), r.size(), convex ? hole : -1);
-      ++hole;
+  m_space_retire = m_density;
+  for (const Region& rg : m_dom.regions)
+    for (const Ring& h : rg.holes) {
+      const std::vector<Vec2> ccw(h.rbegin(), h.rend());  // holes are CW
+      m_space_retire = m_space_retire && is_strictly_convex_ccw({ccw.data(), static_cast<int>(ccw.size())});
     }
-  }
   m_near_stamp_s.assign(m_segs.size(), 0);
   m_tiers.assign(1, Tier{});
   m_tier = 0;
