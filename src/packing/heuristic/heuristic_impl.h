@@ -556,7 +556,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       }
     }
     // Density: a particle whose spaces are all smaller than any polygon to come is
-    // retired (Torres's test; sound, as spaces only shrink). Tested when a polygon was
+    // retired (Torres's test; spaces only shrink; only where every hole is convex, see
+    // m_space_retire). Tested when a polygon was
     // placed near it or the smallest area to come changed since its last test, else
     // every few polygons: a polygon touching a source lies in one of its spaces, so a
     // source retired late only costs its pairs' candidates, none of them valid, and the
