@@ -105,6 +105,15 @@ long parse_long(const std::string& s, const std::string& what, long lo, long hi)
   return v;
 }
 
+// A flag's number: finite, accepted by `ok`, else "FLAG: 'text' is not <expected>".
+template <class Ok>
+double parse_number(const std::string& s, const std::string& what, Ok ok, const std::string& expected) {
+  char* e = nullptr;
+  const double v = std::strtod(s.c_str(), &e);
+  if (s.empty() || *e || !std::isfinite(v) || !ok(v)) throw Input_error(what + ": '" + s + "' is not " + expected);
+  return v;
+}
+
 // Packs, writes particles.wkt and runs the exact verifier. The WKT holds the shortest
 // decimal that reads back to each double (format_double), so the in-memory doubles are
 // exactly the file's values (tests/packing/test_verify.cpp checks that on a large
@@ -348,12 +357,8 @@ int cmd_pack(int argc, char** argv) {
     sc.params.method = *m;
   }
 
-  if (const auto* t = a.get("--time-limit")) {
-    char* e = nullptr;
-    sc.params.time_limit_s = std::strtod(t->c_str(), &e);
-    if (t->empty() || *e || !(sc.params.time_limit_s > 0) || !std::isfinite(sc.params.time_limit_s))
-      throw Input_error("--time-limit: '" + *t + "' is not a number of seconds > 0");
-  }
+  if (const auto* t = a.get("--time-limit"))
+    sc.params.time_limit_s = parse_number(*t, "--time-limit", [](double v) { return v > 0; }, "a number of seconds > 0");
   Staged_output stage(*out);  // fails early if DIR cannot be created
   // Progress on stderr only when it is a terminal (never in pipes or CI logs).
   const bool progress = !quiet && ::isatty(2);
@@ -586,18 +591,12 @@ int cmd_mesh(int argc, char** argv) {
   if (!d || !p || !out || !a.pos.empty())
     throw Input_error("mesh: expected --domain D.wkt --particles P.wkt --out DIR (see afpack --help)");
   Mesh_params mp;
-  if (const auto* t = a.get("--weld-tolerance")) {
-    char* e = nullptr;
-    mp.weld_tolerance = std::strtod(t->c_str(), &e);
-    if (t->empty() || *e || !(mp.weld_tolerance >= 0) || mp.weld_tolerance > 1e-2)
-      throw Input_error("--weld-tolerance: '" + *t + "' is not a number in [0, 0.01]");
-  }
-  if (const auto* g = a.get("--boundary-gap")) {
-    char* e = nullptr;
-    mp.boundary_gap = std::strtod(g->c_str(), &e);
-    if (g->empty() || *e || !(mp.boundary_gap >= 0) || !std::isfinite(mp.boundary_gap))
-      throw Input_error("--boundary-gap: '" + *g + "' is not a finite number >= 0 (domain units)");
-  }
+  if (const auto* t = a.get("--weld-tolerance"))
+    mp.weld_tolerance =
+        parse_number(*t, "--weld-tolerance", [](double v) { return v >= 0 && v <= 1e-2; }, "a number in [0, 0.01]");
+  if (const auto* g = a.get("--boundary-gap"))
+    mp.boundary_gap =
+        parse_number(*g, "--boundary-gap", [](double v) { return v >= 0; }, "a finite number >= 0 (domain units)");
   if (const auto* k = a.get("--kernel")) mp.kernel = parse_kernel_mode(*k, "--kernel");
   Staged_output stage(*out);
   Packing_file f;
