@@ -71,6 +71,7 @@ class Diffusion : public Effect {
     r["nonzeros"] = s.nonzeros;
     r["solver"] = s.solver;
     r["residual"] = s.residual;
+    r["triangulated_cells"] = s.triangulated_cells;
     r["u_min"] = umin;
     r["u_max"] = umax;
     r["u_mean"] = (sum[0] + sum[1]) / (area[0] + area[1]);

@@ -122,6 +122,7 @@ class Effective_conductivity : public Effect {
     r["unknowns"] = s.unknowns;
     r["solver"] = s.solver;
     r["residual"] = s.residual;
+    r["triangulated_cells"] = s.triangulated_cells;
     r["time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     Effect_result out;
     out.report_json = r.dump();

@@ -7,11 +7,13 @@
 #ifdef AFPACK_HAVE_CHOLMOD
 #include <Eigen/CholmodSupport>
 #endif
-#include <chrono>
 #include <algorithm>
+#include <array>
+#include <chrono>
 #include <cmath>
 
 #include "afpack/core/error.h"
+#include "afpack/mesh/refine.h"
 
 namespace afpack {
 
@@ -79,6 +81,40 @@ void for_quadrature(const Element& e, F&& q) {
   }
 }
 
+// A cell whose projector is ill-conditioned (a sliver void between two particles a
+// hair apart: |Pi| grows like h^2 / area) makes the dofi-dofi stabilization
+// (I - Pi)^T (I - Pi) grow like its square, 1e20 where the consistency part, the
+// physical conductance across the gap, is 1e10: the global matrix then loses its
+// definiteness to rounding. Such a cell is assembled as linear elements on a
+// triangulation of itself (its own vertices: the same unknowns; conforming and exact
+// on linear fields, so the patch test still holds). Elsewhere |Pi| is O(1) (n = 3: 1).
+constexpr double max_projector = 1e3;
+
+void linear_on_triangles(const Element& e, const std::vector<std::array<int, 3>>& tris, double k,
+                         const std::function<double(double, double)>& f, Eigen::MatrixXd& K, Eigen::VectorXd& load) {
+  const std::size_t n = e.v.size();
+  K = Eigen::MatrixXd::Zero(n, n);
+  load = Eigen::VectorXd::Zero(n);
+  for (const auto& t : tris) {
+    const Vec2 p[3] = {e.v[t[0]], e.v[t[1]], e.v[t[2]]};
+    const double a2 = cross(p[1] - p[0], p[2] - p[0]);  // twice the area (CCW: > 0)
+    Vec2 g[3];  // the barycentric coordinates' gradients
+    for (int i = 0; i < 3; ++i) {
+      const Vec2 d = p[(i + 2) % 3] - p[(i + 1) % 3];
+      g[i] = (1.0 / a2) * Vec2{-d.y, d.x};
+    }
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) K(t[i], t[j]) += k * 0.5 * a2 * dot(g[i], g[j]);
+    if (f)
+      for (const Qp& q : quad6) {
+        const double l[3] = {1 - q.a - q.b, q.a, q.b};
+        const Vec2 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2];
+        const double fx = f(x.x, x.y) * q.w * 0.5 * a2;
+        for (int i = 0; i < 3; ++i) load[t[i]] += fx * l[i];
+      }
+  }
+}
+
 }  // namespace
 
 Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
@@ -141,14 +177,21 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     // G~ = G with its first row zeroed: the gradient part of G, (grad m_a, grad m_b) |E| / h^2.
     Gt(1, 1) = Gt(2, 2) = m.area[c] / (e.h * e.h);
     const Eigen::MatrixXd Pi = D * e.pis;
-    const Eigen::MatrixXd IP = Eigen::MatrixXd::Identity(n, n) - Pi;
-    const Eigen::MatrixXd K = p.k[c] * (e.pis.transpose() * Gt * e.pis + IP.transpose() * IP);
-    Eigen::VectorXd load = Eigen::VectorXd::Zero(n);
-    if (p.f)
-      for_quadrature(e, [&](double x, double y, double w) {
-        const double fx = p.f(x, y) * w, mx = (x - e.c.x) / e.h, my = (y - e.c.y) / e.h;
-        for (std::size_t i = 0; i < n; ++i) load[i] += fx * (e.pis(0, i) + e.pis(1, i) * mx + e.pis(2, i) * my);
-      });
+    Eigen::MatrixXd K;
+    Eigen::VectorXd load;
+    if (n > 3 && Pi.cwiseAbs().maxCoeff() > max_projector) {
+      linear_on_triangles(e, cell_triangles(m, c), p.k[c], p.f, K, load);
+      ++s.triangulated_cells;
+    } else {
+      const Eigen::MatrixXd IP = Eigen::MatrixXd::Identity(n, n) - Pi;
+      K = p.k[c] * (e.pis.transpose() * Gt * e.pis + IP.transpose() * IP);
+      load = Eigen::VectorXd::Zero(n);
+      if (p.f)
+        for_quadrature(e, [&](double x, double y, double w) {
+          const double fx = p.f(x, y) * w, mx = (x - e.c.x) / e.h, my = (y - e.c.y) / e.h;
+          for (std::size_t i = 0; i < n; ++i) load[i] += fx * (e.pis(0, i) + e.pis(1, i) * mx + e.pis(2, i) * my);
+        });
+    }
     const std::uint32_t* ids = m.cell(c);
     for (std::size_t i = 0; i < n; ++i) {
       const long r = dof[ids[i]];

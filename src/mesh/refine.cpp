@@ -29,6 +29,48 @@ double tri_area(const std::vector<Vec2>& p, std::uint32_t a, std::uint32_t b, st
 
 }  // namespace
 
+std::vector<std::array<int, 3>> cell_triangles(const Mesh& m, std::size_t c) {
+  const std::uint32_t* v = m.cell(c);
+  const int n = static_cast<int>(m.cell_size(c));
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> vh(n);
+  for (int i = 0; i < n; ++i) {
+    vh[i] = cdt.insert(K::Point_2(m.points[v[i]].x, m.points[v[i]].y));
+    vh[i]->info() = static_cast<std::uint32_t>(i);
+  }
+  std::vector<std::array<int, 3>> out;
+  const auto fail = [&] { return Input_error("mesh: cell " + std::to_string(c) + " is not a simple polygon"); };
+  if (cdt.number_of_vertices() != static_cast<std::size_t>(n)) throw fail();
+  try {
+    for (int i = 0; i < n; ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % n]);
+  } catch (const std::exception&) {
+    throw fail();
+  }
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = 0;
+  // The flood fill, within the constrained edges, from the face left of edge 0 -> 1.
+  Cdt::Face_handle f;
+  int idx = 0;
+  if (!cdt.is_edge(vh[0], vh[1 % n], f, idx)) throw fail();
+  if (f->vertex(f->ccw(idx)) != vh[0]) f = f->neighbor(idx);
+  std::vector<Cdt::Face_handle> stack{f};
+  f->info() = 1;
+  while (!stack.empty()) {
+    const Cdt::Face_handle g = stack.back();
+    stack.pop_back();
+    if (cdt.is_infinite(g)) throw fail();
+    out.push_back({static_cast<int>(g->vertex(0)->info()), static_cast<int>(g->vertex(1)->info()),
+                   static_cast<int>(g->vertex(2)->info())});
+    for (int j = 0; j < 3; ++j) {
+      const Cdt::Face_handle h = g->neighbor(j);
+      if (g->is_constrained(j) || h->info()) continue;
+      h->info() = 1;
+      stack.push_back(h);
+    }
+  }
+  if (static_cast<int>(out.size()) != n - 2) throw fail();
+  return out;
+}
+
 double refined_triangles(const Mesh& m, int levels) {
   double t = 0;
   for (std::size_t c = 0; c < m.cells(); ++c) t += static_cast<double>(m.cell_size(c)) - 2;

@@ -279,3 +279,54 @@ TEST(Vem, ZeroAreaCellIsAnErrorNamingIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// The square [0, 2]^2 with a thin chevron void (v0 v1 v2 v3, its reflex tip v2 a
+// distance delta above its outer tip v0, its arms up to the top edge), the triangle above
+// it and the rest: the void a certified packing left where two particles' corners stayed
+// 1e-10 apart (there |Pi| was 5e9). v0 and v2 are the free nodes.
+Mesh chevron_square(double delta) {
+  Mesh m;
+  m.points = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0.5}, {1.8, 2}, {1, 0.5 + delta}, {0.2, 2}};  // A B C D v0 v1 v2 v3
+  m.cell_verts = {4, 5, 6, 7, /**/ 6, 5, 7, /**/ 0, 1, 2, 5, 4, 7, 3};
+  m.cell_first = {0, 4, 7, 14};
+  m.kind = {Mesh::void_cell, Mesh::particle, Mesh::particle};
+  for (std::size_t c = 0; c < 3; ++c) {
+    double a = 0;
+    for (std::size_t i = 0; i < m.cell_size(c); ++i)
+      a += cross(m.points[m.cell(c)[i]], m.points[m.cell(c)[(i + 1) % m.cell_size(c)]]);
+    m.area.push_back(0.5 * a);
+  }
+  m.particles = 2, m.voids = 1;
+  m.boundary_verts = {0, 1, 2, 5, 7, 3};
+  m.boundary_first = {0, 6};
+  m.boundary_ring = {{0, 0}};
+  return m;
+}
+
+}  // namespace
+
+// A chevron void has an ill-conditioned projector (|Pi| ~ arm / delta): the dofi-dofi
+// stabilization grows like its square, 1e20 against the consistency part's 1e10, and a
+// certified packing's diffusion stopped with "not positive definite". Such a cell is
+// assembled as linear elements on its triangulation: the patch test holds to rounding,
+// and the wide chevron keeps the virtual element.
+TEST(Vem, ChevronVoidsPassThePatchTest) {
+  for (double delta : {1e-2, 1e-6, 1e-10, 1e-12}) {
+    const Mesh m = chevron_square(delta);
+    ASSERT_GT(m.area[0], 0);
+    auto g = [](double x, double y) { return 1 + 2 * x - 3 * y; };
+    const Vem_problem p = dirichlet_all(m, 2.5, g);
+    const Vem_solution s = solve_vem(m, p);
+    EXPECT_EQ(s.triangulated_cells, delta < 1e-3 ? 1 : 0) << delta;
+    // Rounding: the needle triangles' gradients are ~1/delta (the standard element:
+    // off by 5e-4 at delta = 1e-6, not positive definite at 1e-10).
+    const double tol = 1e-9 + 1e-15 / delta;
+    for (int v : {4, 6}) EXPECT_NEAR(s.u[v], g(m.points[v].x, m.points[v].y), tol) << delta << " point " << v;
+    for (std::size_t c = 1; c < 3; ++c) {
+      EXPECT_NEAR(s.grad[c].x, 2, tol) << delta;
+      EXPECT_NEAR(s.grad[c].y, -3, tol) << delta;
+    }
+  }
+}

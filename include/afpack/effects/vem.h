@@ -21,12 +21,14 @@ struct Vem_solution {
   std::vector<double> u;     ///< per point
   std::vector<Vec2> grad;    ///< per cell: the projection Pi-nabla of grad u (constant)
   long unknowns = 0, nonzeros = 0;
+  long triangulated_cells = 0;  ///< sliver cells assembled as linear elements on their triangulation
   std::string solver;        ///< "CHOLMOD supernodal LLT" (or "SimplicialLDLT" without CHOLMOD), or "ConjugateGradient+IncompleteCholesky"
   double residual = 0;       ///< |A u - b| / |b| on the free nodes
   double assembly_s = 0, solve_s = 0;
 };
 
-/// Assembles K_E = k_E (Pi*^T G~ Pi* + (I - Pi)^T (I - Pi)) per cell, the load from
+/// Assembles K_E = k_E (Pi*^T G~ Pi* + (I - Pi)^T (I - Pi)) per cell (a cell whose
+/// projector is ill-conditioned, a sliver void: linear elements on its triangulation), the load from
 /// the projected basis against f (6-point quadrature on the cell's signed fan, exact for
 /// any simple cell), eliminates the Dirichlet nodes and solves. Above `direct_limit`
 /// unknowns, preconditioned CG. Throws Input_error naming the cell for a cell that

@@ -5,6 +5,7 @@
 // every cell without new points (one constrained Delaunay triangulation of the whole
 // mesh, CGAL) and splits every triangle into four at its edge midpoints, `levels` times.
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +24,11 @@ struct Refined_mesh {
 /// Throws Input_error when the mesh is not conforming (an edge crossed or split by a
 /// point) or a cell's triangles do not add up to its area.
 Refined_mesh refine_mesh(const Mesh& m, int levels);
+
+/// A constrained Delaunay triangulation of cell c on its own vertices: triangles (CCW) as
+/// indices into the cell's vertex list. Throws Input_error if the cell is not a simple
+/// polygon its edges close.
+std::vector<std::array<int, 3>> cell_triangles(const Mesh& m, std::size_t c);
 
 /// Triangles refine_mesh(m, levels) makes: sum over cells of (vertices - 2) * 4^levels.
 double refined_triangles(const Mesh& m, int levels);
