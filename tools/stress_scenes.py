@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Random scenes wider than the ctest generator, packed and checked, by hand.
 
-    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress] [--family touching|fine]
+    tools/stress_scenes.py SEED COUNT [--bin build/afpack] [--dir /tmp/afpack-stress] [--family touching|fine|extreme]
 
 Domains: rectangles of aspect up to 8, circles, regular polygons, stars, C and L shapes,
 annuli, boxes with up to 9 holes (circles, squares, triangles); scales 1e-3 to 1e3 and
@@ -11,9 +11,11 @@ up to 5. Every method; kernels filtered, exact and fast. Each scene is packed wi
 `afpack pack` and reported with its exit code, particles, density, certification and
 room left. A line starts with FAIL where a filtered or exact packing is not certified,
 a front form stopped before max_particles with room left, the density is outside (0, 1),
-or there is no report (any error: a mesh that cannot be built is one). Exit 1 if any line
+or there is no report (any error but "no particle fits in the domain": a mesh that cannot
+be built is one). Exit 1 if any line
 failed. `--family touching`: MULTIPOLYGONs whose polygons touch at points, meshed (see
 touching_scene). `--family fine`: boundaries finer than the particles (see fine_scene).
+`--family extreme`: tight domains, corridors, sieves; needles and slivers (see extreme_scene).
 """
 import json, math, os, random, subprocess, sys
 
@@ -200,6 +202,75 @@ def fine_scene(R):
     return s
 
 
+def extreme_scene(R):
+    """Extremes of shape and room: domains hardly bigger than the particles (regular
+    polygons of inradius 1-4 radii, boxes of 1.5-3 radii), zigzag corridors 2-5 radii
+    wide, sieves (boxes with grids of square, round and triangular holes 2-5 radii apart),
+    sharp stars, holes touching the outer ring and each other at vertices; needles
+    (rectangles of aspect 4-12), ellipses of aspect 3-8, sliver triangles (angles of 1-9
+    degrees), random point clouds, 3- to 40-gons, size ratios up to 10, gravity turned up
+    to 70 degrees; offsets up to 2e5; 40 % meshed with diffusion (a sliver void between
+    two corners a hair apart made the VEM matrix indefinite, twenty-second session)."""
+    kind = R.choice(["tight", "corridor", "sieve", "spike", "touchhole", "tinybox"])
+    holes = []
+    if kind == "tight":
+        outer = circle(0, 0, R.uniform(1.05, 4), R.choice([3, 4, 5, 6, 7, 32]))
+    elif kind == "corridor":
+        w, n, L = R.uniform(2.1, 5), R.randint(2, 5), R.uniform(8, 20)
+        bot = [(i * L, (i % 2) * L * R.uniform(0.3, 0.9)) for i in range(n + 1)]
+        outer = bot + [(x, y + w) for (x, y) in bot[::-1]]
+    elif kind == "sieve":
+        g, hs, m = R.uniform(2.2, 5), R.uniform(0.5, 3), R.randint(2, 5)
+        W = m * (g + hs) + g
+        outer = [(0, 0), (W, 0), (W, W), (0, W)]
+        for i in range(m):
+            for j in range(m):
+                x0, y0 = g + i * (g + hs), g + j * (g + hs)
+                if R.random() < 0.5: holes.append([(x0, y0), (x0, y0 + hs), (x0 + hs, y0 + hs), (x0 + hs, y0)])
+                else: holes.append(circle(x0 + hs / 2, y0 + hs / 2, hs / 2, R.choice([3, 5, 16]), False))
+    elif kind == "spike":
+        k, r1 = R.randint(3, 9), R.uniform(8, 15)
+        r0 = r1 * R.uniform(0.15, 0.4)
+        outer = [((r1 if j % 2 == 0 else r0) * math.cos(math.pi * j / k), (r1 if j % 2 == 0 else r0) * math.sin(math.pi * j / k))
+                 for j in range(2 * k)]
+    elif kind == "touchhole":
+        W = R.uniform(10, 20)
+        outer = [(0, 0), (W, 0), (W, W), (0, W)]
+        holes = [[(0.6 * W, 0.65 * W), (0.6 * W, 0.35 * W), (W, W / 2)], [(0.6 * W, 0.65 * W), (0.3 * W, 0.9 * W), (0.3 * W, 0.7 * W)]]
+    else:
+        a = R.uniform(1.5, 3)
+        b = a * R.uniform(1, 6)
+        outer = [(0, 0), (b, 0), (b, a), (0, a)]
+    off = R.choice([(0, 0), (1e5, -2e5), (3.25, 7.5)])
+    ring = lambda pts: "(" + ",".join("%.17g %.17g" % (off[0] + p[0], off[1] + p[1]) for p in pts + [pts[0]]) + ")"
+    s = {"domain": {"wkt": "POLYGON(" + ",".join([ring(outer)] + [ring(h) for h in holes]) + ")"}}
+    shapes = []
+    for _ in range(R.randint(1, 3)):
+        t = R.choice(["needle", "ellipse", "sliver", "regular", "random_convex", "cloud"])
+        if t == "needle": sh = {"type": "rectangle", "aspect": R.uniform(4, 12)}
+        elif t == "ellipse": sh = {"type": "ellipse", "aspect": R.uniform(3, 8), "vertices": R.choice([8, 16, 40])}
+        elif t == "sliver": sh = {"type": "polygon", "points": [[0, 0], [1, 0], [R.uniform(0, 1), R.uniform(0.02, 0.15)]]}
+        elif t == "regular": sh = {"type": "regular", "vertices": R.choice([3, 4, 5, 12, 40])}
+        elif t == "random_convex": sh = {"type": "random_convex", "min_vertices": 3, "max_vertices": R.randint(3, 12)}
+        else: sh = {"type": "polygon", "points": [[R.uniform(-1, 1), R.uniform(-1, 1)] for _ in range(R.randint(3, 9))]}
+        sh["fraction"] = R.uniform(0.2, 1)
+        shapes.append(sh)
+    s["particles"] = {"shapes": shapes, "size": {"distribution": "uniform", "min": 1 / R.choice([1, 1.5, 3, 6, 10]), "max": 1}}
+    s["method"] = R.choice(["closed", "open", "gravity", "density"])
+    s["kernel"] = R.choice(["filtered", "filtered", "exact"])
+    if s["method"] in ("gravity", "density"):
+        a = R.uniform(-1.2, 1.2)
+        s["gravity"] = [math.sin(a), -math.cos(a)]
+        s["max_particles"] = 150 if s["method"] == "density" else 400
+    else:
+        s["max_particles"] = 3000
+    s["seed"] = R.randint(1, 10**6)
+    if R.random() < 0.4:
+        s["effects"] = [{"type": "diffusion", "conductivity": {"particle": 1, "void": 0.1}, "source": "1", "boundary": {"dirichlet": 0}}]
+        s["outputs"] = ["particles.wkt", "mesh"]
+    return s
+
+
 def main():
     args = sys.argv[1:]
     opt = {"--bin": "build/afpack", "--dir": "/tmp/afpack-stress", "--family": "default"}
@@ -216,7 +287,7 @@ def main():
     os.makedirs(opt["--dir"], exist_ok=True)
     failed = 0
     for i in range(count):
-        s = {"touching": touching_scene, "fine": fine_scene}.get(opt["--family"], scene)(R)
+        s = {"touching": touching_scene, "fine": fine_scene, "extreme": extreme_scene}.get(opt["--family"], scene)(R)
         name = "s%d_%03d" % (seed, i)
         path = os.path.join(opt["--dir"], name + ".json")
         out = os.path.join(opt["--dir"], name)
@@ -225,6 +296,9 @@ def main():
         try:
             r = json.load(open(os.path.join(out, "report.json")))
         except Exception:
+            if p.returncode == 2 and "no particle fits in the domain" in p.stderr:  # a clear error, as it should be
+                print("%s rc=2 %s/%s no particle fits" % (name, s["method"], s["kernel"]))
+                continue
             print("FAIL %s rc=%d %s/%s no report: %s" % (name, p.returncode, s["method"], s["kernel"], p.stderr.strip()[-200:]))
             failed += 1
             continue

@@ -31,6 +31,38 @@ TEST(Gravity, DeterministicAndTheKernelsAgree) {
   EXPECT_TRUE(certified(e, x));
 }
 
+// The room floors a placement dirtied are computed on the idle core ahead of the walk
+// (Pack_params::floors_behind) or all on the packer's thread: each floor once, with the
+// same inputs, so the packings are the same bit for bit, in a box, a holed concave L with
+// slanted gravity, a circle of 200 walls (many chunks), and under a layer's lid.
+TEST(Gravity, FloorsBehindTheWalkChangeNoPacking) {
+  const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 200})j";
+  const std::string layers = R"j("domain": {"type": "rectangle", "width": 40, "height": 40}, "layers": [
+      {"height": 25, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 3}}])j";
+  struct Case {
+    std::string domain, extra;
+  };
+  for (const Case& c : {Case{kBox, ""}, Case{kHoledL, R"(, "gravity": [0.3, -0.954])"}, Case{circle, ""}}) {
+    for (int seed : {1, 2}) {
+      Scene s = scene(c.domain, seed, c.extra);
+      s.params.floors_behind = false;
+      const Packing a = pack(s.domain, s.params);
+      s.params.floors_behind = true;
+      const Packing b = pack(s.domain, s.params);
+      ASSERT_GT(a.particles.count(), 10u);
+      EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles)) << c.domain << " seed " << seed;
+      EXPECT_EQ(a.stats.room_sweeps, b.stats.room_sweeps);
+      EXPECT_EQ(a.stats.room_evaluations, b.stats.room_evaluations);
+      EXPECT_GT(a.stats.room_sweeps, 0);
+    }
+  }
+  Scene s = parse_scene("{" + layers + R"(, "method": "gravity", "seed": 3})", "t", "");
+  s.params.floors_behind = false;
+  const Packing a = pack(s.domain, s.params);
+  s.params.floors_behind = true;
+  EXPECT_EQ(particles_wkt(a.particles), particles_wkt(pack(s.domain, s.params).particles));
+}
+
 TEST(Gravity, LayersShareTheContainerAndConfineKeepsEachInItsBand) {
   auto layered = [&](bool confine, const std::string& method) {
     return parse_scene("{" + kBox + ", " + kTwoLayers + ", \"method\": \"" + method + "\", \"seed\": 2" +

@@ -42,7 +42,9 @@
 //    particles is evaluated when the walk reaches the later of the two, and only the loci edges
 //    within the pair's height band (its keys to the best so far) are intersected;
 //  - walls enter the queue in chunks of at most 2 R_max, so that a long wall's
-//    partners and room are found locally; a pair still uses the whole wall's locus.
+//    partners and room are found locally; a pair still uses the whole wall's locus;
+//  - gravity with one tier computes the floors a placement dirtied at the next
+//    polygon's start, on the idle core ahead of the walk (start_floors below).
 // Included only by packing/instantiate_<mode>.cpp.
 #pragma once
 #include <deque>
@@ -50,6 +52,7 @@
 #include <set>
 
 #include "../engine/engine_impl.h"
+#include "helper_thread.h"
 #include "stamped_table.h"
 #include "afpack/geometry/hull.h"
 #include "afpack/geometry/locus.h"
@@ -184,8 +187,65 @@ class Heuristic_packer : Placement_engine<K> {
   }
   /// Places one polygon (or discards it); true if placed.
   bool place_one(Polygon_entry& q);
-  /// Refreshes source sid's key from the clearance (see the file comment); +inf: retire.
-  double room_floor(int sid);
+  /// Source sid's key from the clearance (see the file comment); +inf: retire. Reads the
+  /// field as the last update_field() left it and writes only sid's memo and n, so the
+  /// helper thread may run it for other sources.
+  struct Floor_counts {
+    long sweeps = 0, reuses = 0, evaluations = 0;
+  };
+  double room_floor(int sid, Floor_counts& n);
+  void add_counts(const Floor_counts& n) {
+    m_out.stats.room_sweeps += n.sweeps;
+    m_out.stats.room_reuses += n.reuses;
+    m_out.stats.room_evaluations += n.evaluations;
+  }
+  // Gravity with one tier: the floors of the sources dirtied since the last polygon are
+  // computed at the start of the next one, all of them (eagerly), each once, by whoever
+  // claims it first: the walk when it reaches the source, or the helper thread on the
+  // idle core, in key order ahead of the walk. The same floors either way, so the
+  // packing does not depend on the timing (test
+  // Gravity.FloorsBehindTheWalkChangeNoPacking). Eager rather than when first reached
+  // (the lazy way, kept for tiers and density): at 10^4 pentagons the same packing,
+  // 1 % more room searches, 5 % fewer visits.
+  bool m_eager = false;
+  std::vector<int> m_dirtied;          // sources dirtied since the last batch
+  std::vector<int> m_pslot, m_cslot;   // per particle / chunk: its batch slot, or -1
+  std::vector<std::pair<double, int>> m_order;  // start_floors' scratch
+  struct Floor_batch {
+    std::vector<int> sid;
+    std::vector<double> floor;
+    std::vector<Floor_counts> counts;
+    std::unique_ptr<std::atomic<int>[]> state;  // 0 free, 1 claimed, 2 done
+    std::size_t cap = 0;
+  } m_batch;
+  std::unique_ptr<Helper_thread> m_helper;
+  bool m_helper_running = false;
+  int& slot_of(int sid) { return sid >= 0 ? m_pslot[sid] : m_cslot[-1 - sid]; }
+  void dirtied(int sid) { if (m_eager) m_dirtied.push_back(sid); }
+  void start_floors();
+  void compute_slot(std::size_t i) {
+    m_batch.floor[i] = room_floor(m_batch.sid[i], m_batch.counts[i]);
+    m_batch.state[i].store(2, std::memory_order_release);
+  }
+  bool claim(std::size_t i) {
+    int expected = 0;
+    return m_batch.state[i].compare_exchange_strong(expected, 1, std::memory_order_acq_rel);
+  }
+  double batch_floor(std::size_t i) {
+    if (claim(i)) compute_slot(i);
+    else while (m_batch.state[i].load(std::memory_order_acquire) != 2) cpu_relax();
+    return m_batch.floor[i];
+  }
+  void finish_floors(std::vector<std::pair<int, double>>& rekey);
+  /// Refreshes a dirty source's floor in the walk.
+  double floor_in_walk(int sid) {
+    if (m_eager && slot_of(sid) >= 0) return batch_floor(static_cast<std::size_t>(slot_of(sid)));
+    update_field();
+    Floor_counts n;
+    const double f = room_floor(sid, n);
+    add_counts(n);
+    return f;
+  }
   void add_source(int sid);
   /// The tier a polygon of inradius `inr` walks (gravity; density: 0), created on first use.
   int tier_for(double inr);
@@ -448,6 +508,7 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
   const double reach = r + 2 * m_reach;
   m_active.query(c, reach + m_rmax, [&](int j) {
     if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j]) {
+      if (!m_tiers[0].pdirty[j]) dirtied(j);
       for (Tier& t : m_tiers) t.pdirty[j] = 1;
       m_near_stamp_p[j] = m_stamp;
       if (m_density) m_space_next[j] = 0;
@@ -463,14 +524,15 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
     // Clamped in double first: a short segment far from c gives ratios beyond int.
     const int lo = static_cast<int>(std::clamp(std::floor((u - w) / len * n), 0.0, n - 1.0));
     const int hi = static_cast<int>(std::clamp(std::ceil((u + w) / len * n), 0.0, n - 1.0));
-    for (int k = lo; k <= hi; ++k)
+    for (int k = lo; k <= hi; ++k) {
+      if (!m_tiers[0].cdirty[k0 + k]) dirtied(-1 - (k0 + k));
       for (Tier& t : m_tiers) t.cdirty[k0 + k] = 1;
+    }
   }
 }
 
 template <class K>
-double Heuristic_packer<K>::room_floor(int sid) {
-  update_field();
+double Heuristic_packer<K>::room_floor(int sid, Floor_counts& n) {
   // A polygon touching the source has its centroid within its circumradius of it: the
   // room counts only there (Room_near), not in the whole box around it. Gravity only:
   // density visits every source whatever its key, and a different key changes the order
@@ -494,18 +556,71 @@ double Heuristic_packer<K>::room_floor(int sid) {
   Room_memo& memo = tier().memo(sid);
   const bool same_search = memo.threshold == threshold && memo.reach == m_reach;
   if (same_search && memo.cell.holds(*m_field, threshold)) {
-    ++m_out.stats.room_reuses;
-    ++m_out.stats.room_evaluations;
+    ++n.reuses;
+    ++n.evaluations;
     return memo.floor;
   }
-  ++m_out.stats.room_sweeps;
+  ++n.sweeps;
   // The same box, threshold and resolution as last time: nothing below the last floor
   // can hold room now, so the search skips it (lowest_room's known_floor).
   const double f = lowest_room(*m_field, threshold, lo - Vec2{r, r}, hi + Vec2{r, r}, m_p.gravity,
-                               tol::room_floor_resolution * m_inradius_min, &m_out.stats.room_evaluations, &memo.cell,
+                               tol::room_floor_resolution * m_inradius_min, &n.evaluations, &memo.cell,
                                same_search ? memo.found : -HUGE_VAL, m_density ? nullptr : &near);
   memo.threshold = threshold, memo.reach = m_reach, memo.floor = f - m_tie, memo.found = f;
   return f - m_tie;
+}
+
+template <class K>
+void Heuristic_packer<K>::start_floors() {
+  // The batch: the sources dirtied since the last one that are still queued, in key
+  // order (the walk's), each once.
+  auto& order = m_order;
+  order.clear();
+  for (int sid : m_dirtied)
+    if (tier().dirty(sid) && slot_of(sid) < 0 && key_of(sid) < HUGE_VAL) {
+      slot_of(sid) = 0;  // taken (its slot below)
+      order.push_back({key_of(sid), sid});
+    }
+  m_dirtied.clear();
+  std::sort(order.begin(), order.end());
+  const std::size_t n = order.size();
+  if (m_batch.cap < n) {
+    m_batch.cap = std::max<std::size_t>(2 * n, 64);
+    m_batch.state = std::make_unique<std::atomic<int>[]>(m_batch.cap);
+  }
+  m_batch.sid.resize(n);
+  m_batch.floor.assign(n, 0);
+  m_batch.counts.assign(n, Floor_counts{});
+  for (std::size_t i = 0; i < n; ++i) {
+    m_batch.sid[i] = order[i].second;
+    slot_of(order[i].second) = static_cast<int>(i);
+    m_batch.state[i].store(0, std::memory_order_relaxed);
+  }
+  if (n == 0) return;
+  update_field();  // before the helper reads it
+  m_helper_running = m_helper && n > 1;
+  if (m_helper_running) m_helper->start();
+}
+
+template <class K>
+void Heuristic_packer<K>::finish_floors(std::vector<std::pair<int, double>>& rekey) {
+  const std::size_t n = m_batch.sid.size();
+  for (std::size_t i = 0; i < n; ++i) batch_floor(i);  // those neither has claimed yet, here
+  if (m_helper_running) m_helper->wait();               // it reads nothing once this returns
+  m_helper_running = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int sid = m_batch.sid[i];
+    add_counts(m_batch.counts[i]);
+    slot_of(sid) = -1;
+    char& dirty = tier().dirty(sid);
+    if (!dirty) continue;  // the walk took it
+    dirty = 0;
+    if (m_batch.floor[i] > key_of(sid)) {
+      rekey.push_back({sid, key_of(sid)});
+      key_of(sid) = m_batch.floor[i];
+    }
+  }
+  m_batch.sid.clear();
 }
 
 template <class K>
@@ -534,6 +649,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   const auto& ps = m_out.particles;
   std::vector<std::pair<int, double>> rekey;  // (source, old key): re-queued after the walk
   long visits = 0;
+  if (m_eager) start_floors();
   for (auto it = tier().queue.begin(); it != tier().queue.end(); ++it) {
     // --time-limit inside a polygon too: with many wall chunks (a long thin domain) one
     // polygon's walk may take long. The polygon is then neither placed nor discarded.
@@ -547,7 +663,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     char& dirty = tier().dirty(sid);
     if (dirty) {
       dirty = 0;
-      const double f = room_floor(sid);
+      const double f = floor_in_walk(sid);
       if (f > key) {
         rekey.push_back({sid, key});
         key_of(sid) = f;
@@ -615,6 +731,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     }
   }
   if (!m_out.stats.time_limited) settle(HUGE_VAL, q);
+  if (m_eager) finish_floors(rekey);
   for (const auto& [sid, old] : rekey) {
     tier().queue.erase({old, sid});
     if (key_of(sid) == HUGE_VAL) {  // no room near it: retired here and in the tiers above
@@ -672,6 +789,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     t.pdirty.push_back(1);
     t.pmemo.emplace_back();
   }
+  m_pslot.push_back(-1);
+  dirtied(id);
   mark_dirty_near(m_best_c, q.cand.radius);
   for (Tier& t : m_tiers) t.queue.insert({t.pkey.back(), id});
   return true;
@@ -762,6 +881,16 @@ Packing Heuristic_packer<K>::run() {
     if (!inr_suffix.empty()) {
       const auto [lo_inr, hi_inr] = std::minmax_element(inr_suffix.begin(), inr_suffix.end());
       m_tiered = !m_density && *hi_inr >= tier_span * *lo_inr;
+    }
+    m_eager = !m_density && !m_tiered;
+    if (m_eager) {
+      m_cslot.assign(m_chunks.size(), -1);
+      for (std::size_t k = 0; k < m_chunks.size(); ++k) m_dirtied.push_back(-1 - static_cast<int>(k));
+      if (m_p.floors_behind && std::thread::hardware_concurrency() >= 2)
+        m_helper = std::make_unique<Helper_thread>([this] {
+          for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
+            if (claim(i)) compute_slot(i);
+        });
     }
     for (std::size_t i = inr_suffix.size(); i-- > 1;) {
       inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
