@@ -25,6 +25,18 @@ def circle(cx, cy, r, k, ccw=True):
     return pts if ccw else pts[::-1]
 
 
+def pick_method(R, s, methods, kernels, tilt, limits, front_limit):
+    """The method, kernel, gravity (heuristics: tilted up to `tilt` radians), max_particles
+    and seed of scene s."""
+    s["method"] = R.choice(methods)
+    s["kernel"] = R.choice(kernels)
+    if s["method"] in ("gravity", "density"):
+        a = R.uniform(-tilt, tilt)
+        s["gravity"] = [math.sin(a), -math.cos(a)]
+    s["max_particles"] = limits.get(s["method"], front_limit)
+    s["seed"] = R.randint(1, 10**6)
+
+
 def scene(R):
     sc = R.choice([1, 1, 1, 0.001, 0.05, 20, 1000])
     off = R.choice([(0, 0), (0, 0), (1e4, -3e3), (1e6, 1e6), (-250.5, 77.25)])
@@ -88,15 +100,8 @@ def scene(R):
         shapes.append(sh)
     s["particles"] = {"shapes": shapes, "size": {"distribution": "uniform", "min": smin, "max": smax},
                       "rotation": {"distribution": "uniform", "min": 0, "max": 360}}
-    s["method"] = R.choice(["closed", "closed", "open", "open", "gravity", "density"])
-    s["kernel"] = R.choice(["filtered", "filtered", "filtered", "exact", "fast"])
-    if s["method"] in ("gravity", "density"):
-        a = R.uniform(-0.6, 0.6)
-        s["gravity"] = [math.sin(a), -math.cos(a)]
-        s["max_particles"] = 250 if s["method"] == "density" else 500
-    else:
-        s["max_particles"] = 1500
-    s["seed"] = R.randint(1, 10**6)
+    pick_method(R, s, ["closed", "closed", "open", "open", "gravity", "density"],
+                ["filtered", "filtered", "filtered", "exact", "fast"], 0.6, {"density": 250, "gravity": 500}, 1500)
     return s
 
 
@@ -256,15 +261,8 @@ def extreme_scene(R):
         sh["fraction"] = R.uniform(0.2, 1)
         shapes.append(sh)
     s["particles"] = {"shapes": shapes, "size": {"distribution": "uniform", "min": 1 / R.choice([1, 1.5, 3, 6, 10]), "max": 1}}
-    s["method"] = R.choice(["closed", "open", "gravity", "density"])
-    s["kernel"] = R.choice(["filtered", "filtered", "exact"])
-    if s["method"] in ("gravity", "density"):
-        a = R.uniform(-1.2, 1.2)
-        s["gravity"] = [math.sin(a), -math.cos(a)]
-        s["max_particles"] = 150 if s["method"] == "density" else 400
-    else:
-        s["max_particles"] = 3000
-    s["seed"] = R.randint(1, 10**6)
+    pick_method(R, s, ["closed", "open", "gravity", "density"], ["filtered", "filtered", "exact"], 1.2,
+                {"density": 150, "gravity": 400}, 3000)
     if R.random() < 0.4:
         s["effects"] = [{"type": "diffusion", "conductivity": {"particle": 1, "void": 0.1}, "source": "1", "boundary": {"dirichlet": 0}}]
         s["outputs"] = ["particles.wkt", "mesh"]
