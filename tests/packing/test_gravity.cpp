@@ -34,7 +34,8 @@ TEST(Gravity, DeterministicAndTheKernelsAgree) {
 // The room floors a placement dirtied are computed on the idle core ahead of the walk
 // (Pack_params::floors_behind) or all on the packer's thread: each floor once, with the
 // same inputs, so the packings are the same bit for bit, in a box, a holed concave L with
-// slanted gravity, a circle of 200 walls (many chunks), and under a layer's lid.
+// slanted gravity, a circle of 200 walls (many chunks), under a layer's lid, and with a
+// wide size range (tiers).
 TEST(Gravity, FloorsBehindTheWalkChangeNoPacking) {
   const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 200})j";
   const std::string layers = R"j("domain": {"type": "rectangle", "width": 40, "height": 40}, "layers": [
@@ -56,11 +57,22 @@ TEST(Gravity, FloorsBehindTheWalkChangeNoPacking) {
       EXPECT_GT(a.stats.room_sweeps, 0);
     }
   }
-  Scene s = parse_scene("{" + layers + R"(, "method": "gravity", "seed": 3})", "t", "");
-  s.params.floors_behind = false;
-  const Packing a = pack(s.domain, s.params);
-  s.params.floors_behind = true;
-  EXPECT_EQ(particles_wkt(a.particles), particles_wkt(pack(s.domain, s.params).particles));
+  // Under a layer's lid, and with sizes 0.8-4 (tiers of keys, each with its batches).
+  const std::string wide = R"j("domain": {"type": "rectangle", "width": 40, "height": 40}, "particles": {"shapes":
+      [{"type": "regular", "vertices": 5}, {"type": "random_convex", "min_vertices": 4, "max_vertices": 8}],
+      "size": {"distribution": "uniform", "min": 0.8, "max": 4}}, "max_particles": 300)j";
+  for (const std::string& text : {layers, wide}) {
+    Scene s = parse_scene("{" + text + R"(, "method": "gravity", "seed": 3})", "t", "");
+    s.params.floors_behind = false;
+    const Packing a = pack(s.domain, s.params);
+    s.params.floors_behind = true;
+    const Packing b = pack(s.domain, s.params);
+    EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles));
+    EXPECT_EQ(a.stats.room_evaluations, b.stats.room_evaluations);
+    if (text == wide) {
+      EXPECT_GE(a.stats.key_tiers, 3);
+    }
+  }
 }
 
 TEST(Gravity, LayersShareTheContainerAndConfineKeepsEachInItsBand) {

@@ -43,8 +43,8 @@
 //    within the pair's height band (its keys to the best so far) are intersected;
 //  - walls enter the queue in chunks of at most 2 R_max, so that a long wall's
 //    partners and room are found locally; a pair still uses the whole wall's locus;
-//  - gravity with one tier computes the floors a placement dirtied at the next
-//    polygon's start, on the idle core ahead of the walk (start_floors below).
+//  - gravity computes the floors placements dirtied at the start of the next polygon
+//    that walks their tier, on the idle core ahead of the walk (start_floors below).
 // Included only by packing/instantiate_<mode>.cpp.
 #pragma once
 #include <deque>
@@ -199,16 +199,16 @@ class Heuristic_packer : Placement_engine<K> {
     m_out.stats.room_reuses += n.reuses;
     m_out.stats.room_evaluations += n.evaluations;
   }
-  // Gravity with one tier: the floors of the sources dirtied since the last polygon are
-  // computed at the start of the next one, all of them (eagerly), each once, by whoever
-  // claims it first: the walk when it reaches the source, or the helper thread on the
-  // idle core, in key order ahead of the walk. The same floors either way, so the
-  // packing does not depend on the timing (test
-  // Gravity.FloorsBehindTheWalkChangeNoPacking). Eager rather than when first reached
-  // (the lazy way, kept for tiers and density): at 10^4 pentagons the same packing,
-  // 1 % more room searches, 5 % fewer visits.
+  // Gravity: the floors of the sources placements dirtied since the tier's last polygon
+  // are computed at the start of its next one, all of them (eagerly), each once, by
+  // whoever claims it first: the walk when it reaches the source, or the helper thread
+  // on the idle core, in key order ahead of the walk. The same floors either way, so the
+  // packing does not depend on the timing (test Gravity.FloorsBehindTheWalkChangeNoPacking).
+  // Eager rather than when first reached (the lazy way, kept for density and a new
+  // tier's first floors): at 10^4 pentagons the same packing, 1 % more room searches,
+  // 5 % fewer visits.
   bool m_eager = false;
-  std::vector<int> m_dirtied;          // sources dirtied since the last batch
+  std::vector<std::vector<int>> m_dirtied;  // per tier: sources placements dirtied since its last batch
   std::vector<int> m_pslot, m_cslot;   // per particle / chunk: its batch slot, or -1
   std::vector<std::pair<double, int>> m_order;  // start_floors' scratch
   struct Floor_batch {
@@ -221,7 +221,15 @@ class Heuristic_packer : Placement_engine<K> {
   std::unique_ptr<Helper_thread> m_helper;
   bool m_helper_running = false;
   int& slot_of(int sid) { return sid >= 0 ? m_pslot[sid] : m_cslot[-1 - sid]; }
-  void dirtied(int sid) { if (m_eager) m_dirtied.push_back(sid); }
+  // Marks source sid dirty in every tier, listing it for each tier's next batch where it
+  // was clean.
+  void mark_dirty(int sid) {
+    for (std::size_t k = 0; k < m_tiers.size(); ++k) {
+      char& d = m_tiers[k].dirty(sid);
+      if (!d && m_eager) m_dirtied[k].push_back(sid);
+      d = 1;
+    }
+  }
   void start_floors();
   void compute_slot(std::size_t i) {
     m_batch.floor[i] = room_floor(m_batch.sid[i], m_batch.counts[i]);
@@ -498,6 +506,10 @@ int Heuristic_packer<K>::tier_for(double inr) {
     std::fill(t.pmemo.begin(), t.pmemo.end(), Room_memo{});
     std::fill(t.cmemo.begin(), t.cmemo.end(), Room_memo{});
     m_tiers.push_back(std::move(t));
+    // Its floors, all dirty, are refreshed as its walks reach them (lazily: all of them
+    // at once would be a search per source); those placements dirty from now on go to
+    // its batches.
+    if (m_eager) m_dirtied.emplace_back();
   }
   return k;
 }
@@ -508,8 +520,7 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
   const double reach = r + 2 * m_reach;
   m_active.query(c, reach + m_rmax, [&](int j) {
     if (m_pactive[j] && norm(ps.center[j] - c) <= reach + ps.radius[j]) {
-      if (!m_tiers[0].pdirty[j]) dirtied(j);
-      for (Tier& t : m_tiers) t.pdirty[j] = 1;
+      mark_dirty(j);
       m_near_stamp_p[j] = m_stamp;
       if (m_density) m_space_next[j] = 0;
     }
@@ -525,8 +536,7 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
     const int lo = static_cast<int>(std::clamp(std::floor((u - w) / len * n), 0.0, n - 1.0));
     const int hi = static_cast<int>(std::clamp(std::ceil((u + w) / len * n), 0.0, n - 1.0));
     for (int k = lo; k <= hi; ++k) {
-      if (!m_tiers[0].cdirty[k0 + k]) dirtied(-1 - (k0 + k));
-      for (Tier& t : m_tiers) t.cdirty[k0 + k] = 1;
+      mark_dirty(-1 - (k0 + k));
     }
   }
 }
@@ -576,12 +586,12 @@ void Heuristic_packer<K>::start_floors() {
   // order (the walk's), each once.
   auto& order = m_order;
   order.clear();
-  for (int sid : m_dirtied)
+  for (int sid : m_dirtied[m_tier])
     if (tier().dirty(sid) && slot_of(sid) < 0 && key_of(sid) < HUGE_VAL) {
       slot_of(sid) = 0;  // taken (its slot below)
       order.push_back({key_of(sid), sid});
     }
-  m_dirtied.clear();
+  m_dirtied[m_tier].clear();
   std::sort(order.begin(), order.end());
   const std::size_t n = order.size();
   if (m_batch.cap < n) {
@@ -790,7 +800,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     t.pmemo.emplace_back();
   }
   m_pslot.push_back(-1);
-  dirtied(id);
+  if (m_eager)
+    for (auto& d : m_dirtied) d.push_back(id);
   mark_dirty_near(m_best_c, q.cand.radius);
   for (Tier& t : m_tiers) t.queue.insert({t.pkey.back(), id});
   return true;
@@ -882,10 +893,11 @@ Packing Heuristic_packer<K>::run() {
       const auto [lo_inr, hi_inr] = std::minmax_element(inr_suffix.begin(), inr_suffix.end());
       m_tiered = !m_density && *hi_inr >= tier_span * *lo_inr;
     }
-    m_eager = !m_density && !m_tiered;
+    m_eager = !m_density;
     if (m_eager) {
       m_cslot.assign(m_chunks.size(), -1);
-      for (std::size_t k = 0; k < m_chunks.size(); ++k) m_dirtied.push_back(-1 - static_cast<int>(k));
+      m_dirtied.assign(1, {});
+      for (std::size_t k = 0; k < m_chunks.size(); ++k) m_dirtied[0].push_back(-1 - static_cast<int>(k));
       if (m_p.floors_behind && std::thread::hardware_concurrency() >= 2)
         m_helper = std::make_unique<Helper_thread>([this] {
           for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
