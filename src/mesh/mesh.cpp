@@ -142,11 +142,15 @@ Mesh build_mesh(const Domain& domain, const Polygon_list& particles, const Mesh_
     t.first.push_back(static_cast<std::uint32_t>(t.pos.size()));
     t.tol.push_back(params.weld_tolerance * r);
   }
-  // Floor: a gap below the coordinates' own resolution is a contact (far from the
-  // origin a placement rounds to gaps of a few ulps, which no relative tolerance sees).
+  // Floor: a gap below the coordinates' own resolution is a contact. Far from the
+  // origin a placement rounds to gaps of a few ulps, and its rounding repair nudges a
+  // particle 4 ulps * 2^k of its coordinates off what it touches, which no relative
+  // tolerance sees; the floor covers the first six nudges (k <= 5). With 16 ulps, at
+  // (1e5, -2e5), 151 of 467 contacts of sliver triangles stayed open (test
+  // MeshKnown.RepairedTouchesFarFromTheOriginWeld).
   double cmax = 0;
   for (const Vec2& p : t.pos) cmax = std::max({cmax, std::abs(p.x), std::abs(p.y)});
-  m.tolerance_floor = 16 * std::numeric_limits<double>::epsilon() * cmax;
+  m.tolerance_floor = 128 * std::numeric_limits<double>::epsilon() * cmax;
   for (std::size_t r = t.boundary_rings; r < t.rings(); ++r) t.tol[r] = std::max(t.tol[r], m.tolerance_floor);
   const int nb = t.boundary_rings;
   m.particles = particles.count();

@@ -482,6 +482,41 @@ TEST(MeshKnown, ParticlesAgainstChordsWeldToTheBoundaryTheyReplaced) {
   EXPECT_LT(4 * at0, std::count(contact.begin(), contact.end(), 1));
 }
 
+// Far from the origin a heuristic packing's touches are rounded and repaired (nudged
+// apart by 4 ulps * 2^k of the coordinates), to gaps a relative tolerance does not see:
+// at (1e5, -2e5) gaps up to 2e-9 between sliver triangles of size 1. The weld's floor
+// covers the first six nudges (128 ulps of the largest coordinate): every pair that
+// close is a contact, and none stays open. With 16 ulps, 151 of 467 contacts stayed
+// open there and a chevron void between two corners 1.2e-10 apart was left.
+TEST(MeshKnown, RepairedTouchesFarFromTheOriginWeld) {
+  const Scene sc = parse_scene(R"({"domain": {"type": "rectangle", "width": 30, "height": 12, "origin": [100000, -200000]},
+      "particles": {"shapes": [{"type": "polygon", "points": [[0, 0], [1, 0], [0.31, 0.042]]}, {"type": "regular", "vertices": 4}],
+      "size": {"fixed": 1}}, "method": "gravity", "gravity": [0.18, -0.98], "max_particles": 150, "seed": 5})",
+                               "t", "");
+  const Packing pk = pack(sc.domain, sc.params);
+  ASSERT_GT(pk.stats.rounding_repairs, 0);
+  const Polygon_list ps = to_list(pk.particles);
+  const Mesh m = build_mesh(sc.domain, ps);
+  check_mesh(m, sc.domain, ps, 1e-9, "far from the origin");
+  EXPECT_EQ(m.open_contacts, 0);
+  EXPECT_EQ(m.rollbacks, 0);
+  std::set<std::pair<int, int>> contact;
+  for (const Contact& c : m.contacts) contact.insert({c.i, c.j});
+  long close = 0;
+  for (std::size_t a = 0; a < ps.count(); ++a)
+    for (std::size_t b = a + 1; b < ps.count(); ++b) {
+      const Poly_view p = ps.poly(a), q = ps.poly(b);
+      double g = HUGE_VAL;
+      for (int i = 0; i < p.n; ++i)
+        for (int k = 0; k < q.n; ++k)
+          g = std::min({g, dist_to_segment(p[i], q[k], q[(k + 1) % q.n]), dist_to_segment(q[k], p[i], p[(i + 1) % p.n])});
+      if (g > 0.5 * m.tolerance_floor) continue;
+      ++close;
+      EXPECT_TRUE(contact.count({static_cast<int>(a), static_cast<int>(b)})) << a << " " << b << " at gap " << g;
+    }
+  EXPECT_GT(close, 100);
+}
+
 // Filtered (double filters, exact fallback) and exact-only predicates give the same
 // mesh on the same packing, and the contact features agree with a brute-force
 // rational oracle.

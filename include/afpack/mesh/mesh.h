@@ -67,7 +67,7 @@ struct Mesh {
   long rollbacks = 0;       ///< rounds that re-opened contacts after the exact check failed
   double max_vertex_move = 0;  ///< largest distance a vertex moved when welded
   double weld_tolerance = 0;   ///< relative, as given
-  double tolerance_floor = 0;  ///< absolute floor: 16 ulps of the largest coordinate
+  double tolerance_floor = 0;  ///< absolute floor: 128 ulps of the largest coordinate (rounding repairs)
   Mesh_times times;
 
   std::size_t cells() const { return kind.size(); }
