@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <unordered_map>
 
 #include "afpack/core/error.h"
@@ -27,47 +28,66 @@ double tri_area(const std::vector<Vec2>& p, std::uint32_t a, std::uint32_t b, st
   return 0.5 * ((p[b].x - p[a].x) * (p[c].y - p[a].y) - (p[c].x - p[a].x) * (p[b].y - p[a].y));
 }
 
+// Tags one cell's faces of a constrained triangulation (untagged faces carry -1): for
+// each of its counter-clockwise edges v[i] -> v[i+1] (indices into vh), the face left of
+// it and those reachable from there without crossing a constraint. Throws Input_error
+// (`where`: the message's start) when an edge is not the triangulation's or the fill
+// meets the outside or another cell's face.
+void fill_cell(const Cdt& cdt, const std::vector<Cdt::Vertex_handle>& vh, const std::uint32_t* v, std::size_t n,
+               long tag, std::vector<Cdt::Face_handle>& stack, const std::string& where) {
+  const std::string cell = "cell " + std::to_string(tag);
+  for (std::size_t i = 0; i < n; ++i) {
+    Cdt::Face_handle f;
+    int idx = 0;
+    if (!cdt.is_edge(vh[v[i]], vh[v[(i + 1) % n]], f, idx))
+      throw Input_error(where + "an edge of " + cell + " is split by a point (T-junction)");
+    if (f->vertex(f->ccw(idx)) != vh[v[i]]) f = f->neighbor(idx);  // the face left of v[i] -> v[i+1]
+    if (f->info() == tag) continue;
+    if (cdt.is_infinite(f) || f->info() >= 0) throw Input_error(where + cell + " overlaps another cell or the outside");
+    f->info() = tag;
+    stack.push_back(f);
+    while (!stack.empty()) {
+      const Cdt::Face_handle g = stack.back();
+      stack.pop_back();
+      for (int j = 0; j < 3; ++j) {
+        if (g->is_constrained(j)) continue;
+        const Cdt::Face_handle h = g->neighbor(j);
+        if (h->info() == tag) continue;
+        if (cdt.is_infinite(h) || h->info() >= 0) throw Input_error(where + cell + " is not closed by its edges");
+        h->info() = tag;
+        stack.push_back(h);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::array<int, 3>> cell_triangles(const Mesh& m, std::size_t c) {
   const std::uint32_t* v = m.cell(c);
-  const int n = static_cast<int>(m.cell_size(c));
+  const std::size_t n = m.cell_size(c);
+  const std::string where = "mesh: ";
   Cdt cdt;
   std::vector<Cdt::Vertex_handle> vh(n);
-  for (int i = 0; i < n; ++i) {
+  std::vector<std::uint32_t> local(n);
+  for (std::size_t i = 0; i < n; ++i) {
     vh[i] = cdt.insert(K::Point_2(m.points[v[i]].x, m.points[v[i]].y));
-    vh[i]->info() = static_cast<std::uint32_t>(i);
+    vh[i]->info() = local[i] = static_cast<std::uint32_t>(i);
   }
-  std::vector<std::array<int, 3>> out;
-  const auto fail = [&] { return Input_error("mesh: cell " + std::to_string(c) + " is not a simple polygon"); };
-  if (cdt.number_of_vertices() != static_cast<std::size_t>(n)) throw fail();
+  if (cdt.number_of_vertices() != n) throw Input_error(where + "cell " + std::to_string(c) + " has coinciding points");
   try {
-    for (int i = 0; i < n; ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % n]);
+    for (std::size_t i = 0; i < n; ++i) cdt.insert_constraint(vh[i], vh[(i + 1) % n]);
   } catch (const std::exception&) {
-    throw fail();
+    throw Input_error(where + "two edges of cell " + std::to_string(c) + " cross");
   }
-  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = 0;
-  // The flood fill, within the constrained edges, from the face left of edge 0 -> 1.
-  Cdt::Face_handle f;
-  int idx = 0;
-  if (!cdt.is_edge(vh[0], vh[1 % n], f, idx)) throw fail();
-  if (f->vertex(f->ccw(idx)) != vh[0]) f = f->neighbor(idx);
-  std::vector<Cdt::Face_handle> stack{f};
-  f->info() = 1;
-  while (!stack.empty()) {
-    const Cdt::Face_handle g = stack.back();
-    stack.pop_back();
-    if (cdt.is_infinite(g)) throw fail();
-    out.push_back({static_cast<int>(g->vertex(0)->info()), static_cast<int>(g->vertex(1)->info()),
-                   static_cast<int>(g->vertex(2)->info())});
-    for (int j = 0; j < 3; ++j) {
-      const Cdt::Face_handle h = g->neighbor(j);
-      if (g->is_constrained(j) || h->info()) continue;
-      h->info() = 1;
-      stack.push_back(h);
-    }
-  }
-  if (static_cast<int>(out.size()) != n - 2) throw fail();
+  for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
+  std::vector<Cdt::Face_handle> stack;
+  fill_cell(cdt, vh, local.data(), n, static_cast<long>(c), stack, where);
+  std::vector<std::array<int, 3>> out;
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f)
+    if (f->info() == static_cast<long>(c))
+      out.push_back({static_cast<int>(f->vertex(0)->info()), static_cast<int>(f->vertex(1)->info()),
+                     static_cast<int>(f->vertex(2)->info())});
   return out;
 }
 
@@ -101,38 +121,11 @@ Refined_mesh refine_mesh(const Mesh& m, int levels) {
       throw Input_error("mesh refinement: two mesh edges cross (the mesh is not conforming)");
     }
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info() = -1;
-    // Each cell is the flood fill, within constrained edges, from the face left of one of
-    // its (counter-clockwise) edges.
+    // Each cell is the flood fill, within constrained edges, from the faces left of its
+    // (counter-clockwise) edges.
     std::vector<Cdt::Face_handle> stack;
-    for (std::size_t c = 0; c < m.cells(); ++c) {
-      const std::uint32_t* v = m.cell(c);
-      const std::size_t n = m.cell_size(c);
-      Cdt::Face_handle f;
-      int idx = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!cdt.is_edge(vh[v[i]], vh[v[(i + 1) % n]], f, idx))
-          throw Input_error("mesh refinement: an edge of cell " + std::to_string(c) + " is split by a point (T-junction)");
-        if (f->vertex(f->ccw(idx)) != vh[v[i]]) f = f->neighbor(idx);  // the face left of v[i] -> v[i+1]
-        if (f->info() == static_cast<long>(c)) continue;
-        if (cdt.is_infinite(f) || f->info() >= 0)
-          throw Input_error("mesh refinement: cell " + std::to_string(c) + " overlaps another cell or the outside");
-        f->info() = static_cast<long>(c);
-        stack.push_back(f);
-        while (!stack.empty()) {
-          const Cdt::Face_handle g = stack.back();
-          stack.pop_back();
-          for (int j = 0; j < 3; ++j) {
-            if (g->is_constrained(j)) continue;
-            const Cdt::Face_handle h = g->neighbor(j);
-            if (h->info() == static_cast<long>(c)) continue;
-            if (cdt.is_infinite(h) || h->info() >= 0)
-              throw Input_error("mesh refinement: cell " + std::to_string(c) + " is not closed by its edges");
-            h->info() = static_cast<long>(c);
-            stack.push_back(h);
-          }
-        }
-      }
-    }
+    for (std::size_t c = 0; c < m.cells(); ++c)
+      fill_cell(cdt, vh, m.cell(c), m.cell_size(c), static_cast<long>(c), stack, "mesh refinement: ");
     for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
       if (f->info() < 0) continue;  // a hole or outside the domain
       for (int j = 0; j < 3; ++j) tri.push_back(f->vertex(j)->info());
