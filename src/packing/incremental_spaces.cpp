@@ -63,9 +63,22 @@ double Incremental_spaces::arc_value(const Element& e, double s0, Vec2 p0, doubl
   return cross(p0, e.v[k]) + mid + cross(e.v[i1], p1);
 }
 
-Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge) const {
+Incremental_spaces::Incremental_spaces(Vec2 origin, double scale)
+    : m_origin(origin), m_same(1e-9 * scale), m_q(std::make_unique<Walk>()) {}
+Incremental_spaces::Incremental_spaces(Incremental_spaces&&) noexcept = default;
+Incremental_spaces& Incremental_spaces::operator=(Incremental_spaces&&) noexcept = default;
+Incremental_spaces::~Incremental_spaces() = default;
+
+void Incremental_spaces::set_polygon(Poly_view q) { set_polygon(q, *m_q); }
+void Incremental_spaces::set_polygon(Poly_view q, Walk& w) const { walk_into(q.p, q.n, true, w.e); }
+Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge) const { return touch(e, edge, *m_q); }
+double Incremental_spaces::score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const {
+  return score(ea, ta, eb, tb, no_cut, *m_q);
+}
+
+Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, const Walk& q) const {
   const std::vector<Vec2>& a = m_elems[e].v;
-  const std::vector<Vec2>& w = m_q.v;  // clockwise
+  const std::vector<Vec2>& w = q.e.v;  // clockwise
   const int na = static_cast<int>(a.size()), nw = static_cast<int>(w.size());
   const int e0 = edge >= 0 ? edge : 0, e1 = edge >= 0 ? edge + 1 : na;
   const int v1 = std::min(e1, na - 1 + (edge >= 0));  // the element's vertices: e0 .. v1 (mod na)
@@ -194,14 +207,14 @@ void Incremental_spaces::link(int ex, double sx, Vec2 px, int ey, double sy, Vec
 }
 
 int Incremental_spaces::insert(int ea, const Touch& ta, int eb, const Touch& tb) {
-  const int e = add_element(m_q);
+  const int e = add_element(m_q->e);
   link(e, ta.s_q, ta.p_q, ea, ta.s_elem, ta.p_elem);
   if (!one_point(ea, ta, eb, tb)) link(e, tb.s_q, tb.p_q, eb, tb.s_elem, tb.p_elem);
   return e;
 }
 
-double Incremental_spaces::score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const {
-  const Element& w = m_q;
+double Incremental_spaces::score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut, const Walk& q) const {
+  const Element& w = q.e;
   const double q_ab = arc_value(w, ta.s_q, ta.p_q, tb.s_q, tb.p_q, false);  // q's arc from a to b
   const double q_ba = arc_value(w, tb.s_q, tb.p_q, ta.s_q, ta.p_q, false);
   const int ua = arc_at(ea, ta.s_elem), ub = arc_at(eb, tb.s_elem);

@@ -3,6 +3,8 @@
 // brute-force oracle checks are in test_gravity_oracle.cpp (slow under the sanitizers).
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "gravity_fixtures.h"
 
 using namespace afpack;
@@ -32,11 +34,11 @@ TEST(Gravity, DeterministicAndTheKernelsAgree) {
 }
 
 // The room floors a placement dirtied are computed on the idle core ahead of the walk
-// (Pack_params::floors_behind) or all on the packer's thread: each floor once, with the
+// (Pack_params::helper_thread) or all on the packer's thread: each floor once, with the
 // same inputs, so the packings are the same bit for bit, in a box, a holed concave L with
 // slanted gravity, a circle of 200 walls (many chunks), under a layer's lid, and with a
 // wide size range (tiers).
-TEST(Gravity, FloorsBehindTheWalkChangeNoPacking) {
+TEST(Gravity, HelperThreadChangesNoPacking) {
   const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 200})j";
   const std::string layers = R"j("domain": {"type": "rectangle", "width": 40, "height": 40}, "layers": [
       {"height": 25, "shapes": [{"type": "regular", "vertices": 5, "jitter": 5}], "size": {"fixed": 3}}])j";
@@ -46,9 +48,9 @@ TEST(Gravity, FloorsBehindTheWalkChangeNoPacking) {
   for (const Case& c : {Case{kBox, ""}, Case{kHoledL, R"(, "gravity": [0.3, -0.954])"}, Case{circle, ""}}) {
     for (int seed : {1, 2}) {
       Scene s = scene(c.domain, seed, c.extra);
-      s.params.floors_behind = false;
+      s.params.helper_thread = false;
       const Packing a = pack(s.domain, s.params);
-      s.params.floors_behind = true;
+      s.params.helper_thread = true;
       const Packing b = pack(s.domain, s.params);
       ASSERT_GT(a.particles.count(), 10u);
       EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles)) << c.domain << " seed " << seed;
@@ -63,9 +65,9 @@ TEST(Gravity, FloorsBehindTheWalkChangeNoPacking) {
       "size": {"distribution": "uniform", "min": 0.8, "max": 4}}, "max_particles": 300)j";
   for (const std::string& text : {layers, wide}) {
     Scene s = parse_scene("{" + text + R"(, "method": "gravity", "seed": 3})", "t", "");
-    s.params.floors_behind = false;
+    s.params.helper_thread = false;
     const Packing a = pack(s.domain, s.params);
-    s.params.floors_behind = true;
+    s.params.helper_thread = true;
     const Packing b = pack(s.domain, s.params);
     EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles));
     EXPECT_EQ(a.stats.room_evaluations, b.stats.room_evaluations);
@@ -120,6 +122,34 @@ TEST(Density, FirstPolygonGoesIntoACornerOfTheBox) {
     for (int k = 0; k < 4; ++k) touched += line_gap(v, c[k], c[(k + 1) % 4]) <= 1e-9;
     EXPECT_EQ(touched, 2) << seed;
     EXPECT_EQ(pk.sources[0][0] < 0 && pk.sources[0][1] < 0, true) << seed;
+  }
+}
+
+// Density's source pairs are evaluated by both threads (Pack_params::helper_thread) or
+// by the packer's alone; their points go to the heap in the walk's order either way, so
+// the packings are the same bit for bit: a box, a holed concave L with slanted gravity,
+// 160 smaller polygons in a circle of 120 walls (hundreds of pairs per polygon), two
+// layers.
+TEST(Density, HelperThreadChangesNoPacking) {
+  const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 120},
+      "particles": {"shapes": [{"type": "regular", "vertices": 6, "jitter": 5}], "size": {"fixed": 1.6}},
+      "max_particles": 160)j";
+  const std::vector<std::string> scenes = {
+      "{" + kBox + ", " + kShapes + R"(, "method": "density", "seed": 2})",
+      "{" + kHoledL + ", " + kShapes + R"(, "method": "density", "gravity": [0.3, -0.954], "seed": 3})",
+      "{" + circle + R"(, "method": "density", "seed": 4})",
+      "{" + kBox + ", " + kTwoLayers + R"(, "method": "density", "seed": 5})"};
+  for (const std::string& text : scenes) {
+    Scene s = parse_scene(text, "t", "");
+    s.params.helper_thread = false;
+    const Packing a = pack(s.domain, s.params);
+    s.params.helper_thread = true;
+    const Packing b = pack(s.domain, s.params);
+    ASSERT_GT(a.particles.count(), 10u) << text;
+    EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles)) << text;
+    EXPECT_EQ(a.stats.pairs_evaluated, b.stats.pairs_evaluated) << text;
+    // Polygons of 16 pairs or more share them with the helper.
+    EXPECT_GT(a.stats.pairs_evaluated + a.stats.pairs_without_room, 16 * static_cast<long>(a.particles.count())) << text;
   }
 }
 

@@ -30,10 +30,11 @@ struct Pack_params {
   /// second core (with 2+ cores), with the same result (false: all of it at the end; the
   /// tests' oracle for that claim).
   bool room_behind = true;
-  /// Gravity: the room floors a placement dirtied are computed on a second core (with 2+
-  /// cores) ahead of the walk that needs them, with the same packing (false: all on the
-  /// packer's thread; the tests' oracle for that claim).
-  bool floors_behind = true;
+  /// Heuristics, with 2+ cores: a second thread computes gravity's room floors that a
+  /// placement dirtied ahead of the walk that needs them, and evaluates half of density's
+  /// source pairs, with the same packing (false: all on the packer's thread; the tests'
+  /// oracle for that claim).
+  bool helper_thread = true;
   /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" or "density" heuristic.
   std::string method = "closed";
   std::uint64_t seed = 1;

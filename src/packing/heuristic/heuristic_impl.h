@@ -123,10 +123,61 @@ class Heuristic_packer : Placement_engine<K> {
     Candidate cand;
     double diameter = 0;  // two sources farther apart than this cannot both be touched
   };
-  /// The locus of element el for the current polygon, built once per polygon.
-  const std::vector<P>& locus(int el, const Candidate& cand);
-  /// The pair (el_a, el_b), once per polygon: its touching points go to the heap.
+  // Loci of the current polygon, built once per polygon (per thread).
+  struct Locus_cache {
+    std::vector<unsigned> stamp_p, stamp_w;
+    std::vector<int> slot_p, slot_w;
+    std::deque<std::vector<P>> pool;  // a deque: references stay valid as it grows
+    std::size_t used = 0;
+  };
+  /// The locus of element el for the current polygon.
+  const std::vector<P>& locus(int el, const Candidate& cand, Locus_cache& cache);
+  struct Point_entry;
+  // One thread's scratch for evaluating pairs: its loci, points, polygon, what-if walk
+  // of the spaces, and counts (added to the stats by flush()).
+  struct Pair_scratch {
+    Locus_cache loci;
+    std::vector<P> points;
+    std::vector<Vec2> tmp;
+    Incremental_spaces::Walk walk;
+    long evaluated = 0, without_room = 0, room_tests = 0, room_evaluations = 0;
+  };
+  Pair_scratch m_main, m_second;  // the packer's thread's, the helper's
+  void flush(Pair_scratch& S) {
+    m_out.stats.pairs_evaluated += S.evaluated;
+    m_out.stats.pairs_without_room += S.without_room;
+    m_out.stats.pair_room_tests += S.room_tests;
+    m_out.stats.room_evaluations += S.room_evaluations;
+    S.evaluated = S.without_room = S.room_tests = S.room_evaluations = 0;
+  }
+  /// The pair (el_a, el_b), once per polygon: gravity puts its touching points in the
+  /// heap at once; density queues it (evaluate_jobs).
   void evaluate(int el_a, int el_b, Polygon_entry& q);
+  /// The touching points of pair (el_a, el_b) (key: its pair key) to `out`, in order; reads
+  /// the packing and writes only the pair's room memo and S, so that two threads may
+  /// evaluate different pairs at once.
+  /// ka, kb: the sources' keys (-inf for a wall) as the walk had them when it met the pair.
+  void evaluate_pair(int el_a, int el_b, std::uint64_t key, double ka, double kb, const Polygon_entry& q,
+                     Pair_scratch& S, std::vector<Point_entry>& out);
+  // Density evaluates every pair of every active source per polygon. The walk queues them
+  // in the order it finds them, with the sources' keys as they were then (a key raised
+  // later in the walk, or a source retired there by its spaces, would drop a candidate's
+  // copy found from this pair: a point touching three elements then won from another
+  // pair, an ulp away, in 1 of 80 random scenes); then both threads take them in chunks,
+  // and their points go to the heap in that order, numbered as if evaluated one after
+  // the other: the same packing whoever evaluated what. 3 000 pentagons: 6.82 -> 4.83 s.
+  struct Pair_job {
+    int a, b;
+    std::uint64_t key;
+    double ka, kb;
+  };
+  double key_or_wall(int el) { return el >= 0 ? tier().pkey[el] : -HUGE_VAL; }
+  std::vector<Pair_job> m_jobs;
+  std::vector<std::vector<Point_entry>> m_job_points;
+  std::atomic<std::size_t> m_job_next{0};
+  const Polygon_entry* m_job_q = nullptr;
+  void run_jobs(Pair_scratch& S);
+  void evaluate_jobs(const Polygon_entry& q);
   // Density: a pair's room, the points within R_max of both sources whose clearance is at
   // least the smallest inradius to come (lowest_room with both as Room_near). A valid
   // polygon touching both has its centroid there, so a pair without any is dead for every
@@ -146,7 +197,7 @@ class Heuristic_packer : Placement_engine<K> {
   };
   Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
-  bool pair_has_room(int el_a, int el_b, Pair_room& m);
+  bool pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
   /// The clearance field over every particle placed so far (before a room search).
   void update_field() {
     const auto& ps = m_out.particles;
@@ -203,7 +254,7 @@ class Heuristic_packer : Placement_engine<K> {
   // are computed at the start of its next one, all of them (eagerly), each once, by
   // whoever claims it first: the walk when it reaches the source, or the helper thread
   // on the idle core, in key order ahead of the walk. The same floors either way, so the
-  // packing does not depend on the timing (test Gravity.FloorsBehindTheWalkChangeNoPacking).
+  // packing does not depend on the timing (test Gravity.HelperThreadChangesNoPacking).
   // Eager rather than when first reached (the lazy way, kept for density and a new
   // tier's first floors): at 10^4 pentagons the same packing, 1 % more room searches,
   // 5 % fewer visits.
@@ -279,7 +330,7 @@ class Heuristic_packer : Placement_engine<K> {
     return el >= 0 ? std::pair<int, int>{m_part_elem[el], -1} : m_seg_elem[wall_of(el)];
   }
   /// The score of the polygon v (placed) touching el_a and el_b.
-  double density_score(Poly_view v, int el_a, int el_b);
+  double density_score(Poly_view v, int el_a, int el_b, Incremental_spaces::Walk& w) const;
 
   std::vector<Chunk> m_chunks;
   // Two wall segments that are edges of one convex piece of a hole (the engine's
@@ -311,7 +362,6 @@ class Heuristic_packer : Placement_engine<K> {
   bool m_tiered = false;  // the list's inradii span tier_span or more (gravity)
   // Per polygon: loci cache (stamp per element), visited sources, evaluated pairs.
   unsigned m_stamp = 0;
-  std::vector<unsigned> m_locus_stamp_p, m_locus_stamp_w;
   std::vector<unsigned> m_visited;  // per particle: m_stamp once visited by this polygon's walk
   // Gravity on a dense grid: the particles this walk has visited, by grid cell (per cell
   // the head of a list, newest first as the grid reports them, +1: 0 is none), so that a
@@ -319,11 +369,8 @@ class Heuristic_packer : Placement_engine<K> {
   Stamped_table<int> m_visited_cells;
   std::vector<std::pair<int, int>> m_vnodes;  // (particle, next in its cell's list + 1)
   void mark_visited(int sid);
-  std::vector<int> m_locus_slot_p, m_locus_slot_w;
-  std::deque<std::vector<P>> m_pool;  // a deque: references stay valid as it grows
-  std::size_t m_pool_used = 0;
   Stamped_table<char> m_pairs_done;
-  std::vector<P> m_points;
+  std::vector<Point_entry> m_found;  // gravity: a pair's points
   std::vector<int> m_near;
   // The best candidate of the current polygon.
   bool m_has_best = false;
@@ -347,23 +394,24 @@ class Heuristic_packer : Placement_engine<K> {
 };
 
 template <class K>
-const std::vector<typename Heuristic_packer<K>::P>& Heuristic_packer<K>::locus(int el, const Candidate& cand) {
+const std::vector<typename Heuristic_packer<K>::P>& Heuristic_packer<K>::locus(int el, const Candidate& cand,
+                                                                              Locus_cache& L) {
   const bool wall = el <= -10;
   const std::size_t idx = wall ? static_cast<std::size_t>(wall_of(el)) : static_cast<std::size_t>(el);
-  auto& stamps = wall ? m_locus_stamp_w : m_locus_stamp_p;
-  auto& slots = wall ? m_locus_slot_w : m_locus_slot_p;
+  auto& stamps = wall ? L.stamp_w : L.stamp_p;
+  auto& slots = wall ? L.slot_w : L.slot_p;
   if (stamps.size() <= idx) {
     stamps.resize(idx + 1024, 0);
     slots.resize(idx + 1024, -1);
   }
-  if (stamps[idx] == m_stamp) return m_pool[slots[idx]];
-  if (m_pool_used == m_pool.size()) m_pool.emplace_back();
-  const int slot = static_cast<int>(m_pool_used++);
+  if (stamps[idx] == m_stamp) return L.pool[slots[idx]];
+  if (L.used == L.pool.size()) L.pool.emplace_back();
+  const int slot = static_cast<int>(L.used++);
   const Poly_view a = wall ? Poly_view{m_seg_pts[idx].data(), 2} : m_out.particles.poly(idx);
-  minkowski_locus<K>(a, cand.view(), m_pool[slot]);  // Alg. 1 (a polygon) or Alg. 2 (a wall)
+  minkowski_locus<K>(a, cand.view(), L.pool[slot]);  // Alg. 1 (a polygon) or Alg. 2 (a wall)
   stamps[idx] = m_stamp;
   slots[idx] = slot;
-  return m_pool[slot];
+  return L.pool[slot];
 }
 
 template <class K>
@@ -372,45 +420,98 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
                       kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
   if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
   if (el_a <= -10 && el_b <= -10 && one_hole_piece(wall_of(el_a), wall_of(el_b))) return;
+  if (m_density) {
+    m_pair_room.insert(ka << 32 | kb);  // here: evaluate_pair only looks it up
+    m_jobs.push_back({el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b)});
+    return;
+  }
+  m_found.clear();
+  evaluate_pair(el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
+  flush(m_main);
+  for (Point_entry& e : m_found) {
+    e.seq = m_seq++;
+    m_heap.push(e);
+  }
+}
+
+template <class K>
+void Heuristic_packer<K>::evaluate_pair(int el_a, int el_b, std::uint64_t key, double ka, double kb,
+                                        const Polygon_entry& q, Pair_scratch& S, std::vector<Point_entry>& out) {
   Pair_room* pr = nullptr;
   if (m_density) {
-    pr = m_pair_room.insert(ka << 32 | kb).first;
-    if (!pair_has_room(el_a, el_b, *pr)) {
-      ++m_out.stats.pairs_without_room;
+    pr = m_pair_room.find(key);
+    if (!pair_has_room(el_a, el_b, *pr, S)) {
+      ++S.without_room;
       return;
     }
     pr->fruitful = false;
   }
-  ++m_out.stats.pairs_evaluated;
-  const auto& la = locus(el_a, q.cand);
-  const auto& lb = locus(el_b, q.cand);
+  ++S.evaluated;
+  const auto& la = locus(el_a, q.cand, S.loci);
+  const auto& lb = locus(el_b, q.cand, S.loci);
   // Only points between the pair's keys and the best so far are kept below: the loci
   // edges wholly outside that band (with a tie band's margin) are not intersected.
   Height_band band{-1.0 * m_p.gravity};
-  for (int el : {el_a, el_b})
-    if (el >= 0) band.lo = std::max(band.lo, tier().pkey[el] - m_tie);
+  for (double k : {ka, kb})
+    if (k > -HUGE_VAL) band.lo = std::max(band.lo, k - m_tie);
   if (m_has_best) band.hi = m_best_h + 2 * m_tie;
-  locus_intersections<K>(la, lb, m_points, &band);
-  for (const P& pt : m_points) {
+  locus_intersections<K>(la, lb, S.points, &band);
+  for (const P& pt : S.points) {
     const Vec2 c{CGAL::to_double(pt.x()), CGAL::to_double(pt.y())};
     const double h = height(c);
     if (m_has_best && h > m_best_h + m_tie) continue;
     // Below a particle source's key: no polygon to come touches it validly there.
-    if ((el_a >= 0 && h < tier().pkey[el_a]) || (el_b >= 0 && h < tier().pkey[el_b])) continue;
+    if (h < ka || h < kb) continue;
     // A centroid on or behind a wall it touches is outside (a valid one is an inradius in).
     if (behind(el_a, c) || behind(el_b, c)) continue;
     double score = 0;
     if (m_density) {
       // Density scores every candidate before validating any: one blocked by a particle
       // would be skipped by settle() anyway, and the test costs less than the score.
-      instance(q.cand, c, m_tmp);
-      const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
+      instance(q.cand, c, S.tmp);
+      const Poly_view v{S.tmp.data(), (int)S.tmp.size()};
       if (blocked(v, c, q.cand.radius, el_a, el_b)) continue;
       pr->fruitful = true;
-      score = density_score(v, el_a, el_b);
+      score = density_score(v, el_a, el_b, S.walk);
     }
-    m_heap.push({score, h, across(c), m_seq++, c, el_a, el_b});
+    out.push_back({score, h, across(c), 0, c, el_a, el_b});
   }
+}
+
+template <class K>
+void Heuristic_packer<K>::run_jobs(Pair_scratch& S) {
+  constexpr std::size_t chunk = 8;
+  const std::size_t n = m_jobs.size();
+  for (;;) {
+    const std::size_t i0 = m_job_next.fetch_add(chunk, std::memory_order_relaxed);
+    if (i0 >= n) return;
+    for (std::size_t i = i0; i < std::min(n, i0 + chunk); ++i) {
+      m_job_points[i].clear();
+      const Pair_job& j = m_jobs[i];
+      evaluate_pair(j.a, j.b, j.key, j.ka, j.kb, *m_job_q, S, m_job_points[i]);
+    }
+  }
+}
+
+template <class K>
+void Heuristic_packer<K>::evaluate_jobs(const Polygon_entry& q) {
+  const std::size_t n = m_jobs.size();
+  if (m_job_points.size() < n) m_job_points.resize(n);
+  update_field();  // before the pairs' room tests read it
+  m_job_q = &q;
+  m_job_next.store(0, std::memory_order_relaxed);
+  const bool helped = m_helper && n >= 16;
+  if (helped) m_helper->start();
+  run_jobs(m_main);
+  if (helped) m_helper->wait();
+  for (std::size_t i = 0; i < n; ++i)
+    for (Point_entry& e : m_job_points[i]) {
+      e.seq = m_seq++;
+      m_heap.push(e);
+    }
+  flush(m_main);
+  flush(m_second);
+  m_jobs.clear();
 }
 
 template <class K>
@@ -424,13 +525,12 @@ Room_near Heuristic_packer<K>::near_of(int el, double r) const {
 }
 
 template <class K>
-bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m) {
+bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S) {
   const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);  // as room_floor's
   if (m.dead && threshold >= m.threshold) return false;
   if (m.fruitful) return true;
   auto near_stamp = [&](int el) { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; };
   if (m.tested > near_stamp(el_a) && m.tested > near_stamp(el_b) && m.threshold == threshold) return true;
-  update_field();
   m.tested = m_stamp;
   m.threshold = threshold;
   if (m.cell.holds(*m_field, threshold)) return true;
@@ -441,10 +541,10 @@ bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m) {
   bounding_box(nb.poly, lo_b, hi_b);
   const Vec2 lo{std::max(lo_a.x, lo_b.x) - r, std::max(lo_a.y, lo_b.y) - r},
       hi{std::min(hi_a.x, hi_b.x) + r, std::min(hi_a.y, hi_b.y) + r};
-  ++m_out.stats.pair_room_tests;
+  ++S.room_tests;
   m.dead = !(lo.x <= hi.x && lo.y <= hi.y) ||
            lowest_room(*m_field, threshold, lo, hi, m_p.gravity, tol::room_floor_resolution * m_inradius_min,
-                       &m_out.stats.room_evaluations, &m.cell, -HUGE_VAL, &na, &nb) == HUGE_VAL;
+                       &S.room_evaluations, &m.cell, -HUGE_VAL, &na, &nb) == HUGE_VAL;
   if (m.dead) m.cell = {};
   return !m.dead;
 }
@@ -481,11 +581,11 @@ void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
 }
 
 template <class K>
-double Heuristic_packer<K>::density_score(Poly_view v, int el_a, int el_b) {
+double Heuristic_packer<K>::density_score(Poly_view v, int el_a, int el_b, Incremental_spaces::Walk& w) const {
   const auto [ea, wa] = space_of(el_a);
   const auto [eb, wb] = space_of(el_b);
-  m_spaces.set_polygon(v);
-  return m_spaces.score(ea, m_spaces.touch(ea, wa), eb, m_spaces.touch(eb, wb), m_no_cut);
+  m_spaces.set_polygon(v, w);
+  return m_spaces.score(ea, m_spaces.touch(ea, wa, w), eb, m_spaces.touch(eb, wb, w), m_no_cut, w);
 }
 
 template <class K>
@@ -651,7 +751,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   ++m_stamp;
   m_visited_cells.clear();
   m_vnodes.clear();
-  m_pool_used = 0;
+  m_main.loci.used = m_second.loci.used = 0;
   m_pairs_done.clear();
   m_heap = {};
   m_has_best = false;
@@ -739,6 +839,10 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       for (int s : m_near)
         if (s != ch.seg && m_seg_active[s]) evaluate(wall_elem(ch.seg), wall_elem(s), q);
     }
+  }
+  if (m_density) {
+    if (m_out.stats.time_limited) m_jobs.clear();
+    else evaluate_jobs(q);
   }
   if (!m_out.stats.time_limited) settle(HUGE_VAL, q);
   if (m_eager) finish_floors(rekey);
@@ -898,12 +1002,14 @@ Packing Heuristic_packer<K>::run() {
       m_cslot.assign(m_chunks.size(), -1);
       m_dirtied.assign(1, {});
       for (std::size_t k = 0; k < m_chunks.size(); ++k) m_dirtied[0].push_back(-1 - static_cast<int>(k));
-      if (m_p.floors_behind && std::thread::hardware_concurrency() >= 2)
-        m_helper = std::make_unique<Helper_thread>([this] {
-          for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
-            if (claim(i)) compute_slot(i);
-        });
     }
+    // The idle core: gravity's room floors, density's pairs.
+    if (m_p.helper_thread && std::thread::hardware_concurrency() >= 2)
+      m_helper = m_density ? std::make_unique<Helper_thread>([this] { run_jobs(m_second); })
+                           : std::make_unique<Helper_thread>([this] {
+                               for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
+                                 if (claim(i)) compute_slot(i);
+                             });
     for (std::size_t i = inr_suffix.size(); i-- > 1;) {
       inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
       area_suffix[i - 1] = std::min(area_suffix[i - 1], area_suffix[i]);
