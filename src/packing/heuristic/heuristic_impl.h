@@ -199,10 +199,15 @@ class Heuristic_packer : Placement_engine<K> {
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
   bool pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
   /// The clearance field over every particle placed so far (before a room search).
+  /// Nothing is written when nothing was placed since: the helper thread may be reading
+  /// the field (a lazy floor in the walk while the helper computes the batch's).
   void update_field() {
     const auto& ps = m_out.particles;
+    if (ps.count() == m_field_count) return;  // the particles only grow, and only between walks
+    m_field_count = ps.count();
     m_field->update(Obstacles{ps.verts.data(), ps.first.data(), ps.center.data(), ps.radius.data(), ps.count()});
   }
+  std::size_t m_field_count = static_cast<std::size_t>(-1);
   /// Room_near of source element el (a particle, or a whole wall segment) with reach r.
   Room_near near_of(int el, double r) const;
   /// Validates the heap's points below `bound` in height order (every point not yet in
