@@ -193,6 +193,16 @@ Refined_mesh refine_mesh(const Mesh& m, int levels) {
   for (std::size_t t = 0; t < nt; ++t) {
     r.kind[t] = m.kind[out.parent[t]];
     r.area[t] = tri_area(r.points, r.cell_verts[3 * t], r.cell_verts[3 * t + 1], r.cell_verts[3 * t + 2]);
+    // A sliver split at rounded midpoints (far from the origin) can fold to nothing: say
+    // whose triangle it is, not the refined mesh's number.
+    if (!(r.area[t] > 0)) {
+      const std::uint32_t c = out.parent[t];
+      throw Input_error("mesh refinement: at " + std::to_string(levels) + " level" + (levels == 1 ? "" : "s") +
+                        " a triangle of cell " + std::to_string(c) + " (" +
+                        (m.kind[c] == Mesh::particle ? "particle " + std::to_string(c)
+                                                     : "void " + std::to_string(c - m.particles)) +
+                        ") rounds to zero area: the coordinates cannot resolve it (a lower refine solves on it)");
+    }
   }
   r.weld_tolerance = m.weld_tolerance;
   r.tolerance_floor = m.tolerance_floor;

@@ -282,16 +282,18 @@ TEST(Vem, ZeroAreaCellIsAnErrorNamingIt) {
 
 namespace {
 
-// The square [0, 2]^2 with a thin chevron void (v0 v1 v2 v3, its reflex tip v2 a
-// distance delta above its outer tip v0, its arms up to the top edge), the triangle above
-// it and the rest: the void a certified packing left where two particles' corners stayed
-// 1e-10 apart (there |Pi| was 5e9). v0 and v2 are the free nodes.
-Mesh chevron_square(double delta) {
+// The square [0, 2]^2 (moved to `at`) as three cells: the triangle above a thin chevron,
+// the rest, and the chevron void (v0 v1 v2 v3, its reflex tip v2 a distance delta above
+// its outer tip v0, its arms up to the top edge): the void a certified packing left where
+// two particles' corners stayed 1e-10 apart (there |Pi| was 5e9). v0 and v2 are the free
+// nodes.
+Mesh chevron_square(double delta, Vec2 at = {0, 0}) {
   Mesh m;
   m.points = {{0, 0}, {2, 0}, {2, 2}, {0, 2}, {1, 0.5}, {1.8, 2}, {1, 0.5 + delta}, {0.2, 2}};  // A B C D v0 v1 v2 v3
-  m.cell_verts = {4, 5, 6, 7, /**/ 6, 5, 7, /**/ 0, 1, 2, 5, 4, 7, 3};
-  m.cell_first = {0, 4, 7, 14};
-  m.kind = {Mesh::void_cell, Mesh::particle, Mesh::particle};
+  for (Vec2& p : m.points) p = p + at;
+  m.cell_verts = {6, 5, 7, /**/ 0, 1, 2, 5, 4, 7, 3, /**/ 4, 5, 6, 7};  // particles first, then the void
+  m.cell_first = {0, 3, 10, 14};
+  m.kind = {Mesh::particle, Mesh::particle, Mesh::void_cell};
   for (std::size_t c = 0; c < 3; ++c) {
     double a = 0;
     for (std::size_t i = 0; i < m.cell_size(c); ++i)
@@ -315,7 +317,7 @@ Mesh chevron_square(double delta) {
 TEST(Vem, ChevronVoidsPassThePatchTest) {
   for (double delta : {1e-2, 1e-6, 1e-10, 1e-12}) {
     const Mesh m = chevron_square(delta);
-    ASSERT_GT(m.area[0], 0);
+    ASSERT_GT(m.area[2], 0);
     auto g = [](double x, double y) { return 1 + 2 * x - 3 * y; };
     const Vem_problem p = dirichlet_all(m, 2.5, g);
     const Vem_solution s = solve_vem(m, p);
@@ -324,9 +326,24 @@ TEST(Vem, ChevronVoidsPassThePatchTest) {
     // off by 5e-4 at delta = 1e-6, not positive definite at 1e-10).
     const double tol = 1e-9 + 1e-15 / delta;
     for (int v : {4, 6}) EXPECT_NEAR(s.u[v], g(m.points[v].x, m.points[v].y), tol) << delta << " point " << v;
-    for (std::size_t c = 1; c < 3; ++c) {
+    for (std::size_t c = 0; c < 2; ++c) {
       EXPECT_NEAR(s.grad[c].x, 2, tol) << delta;
       EXPECT_NEAR(s.grad[c].y, -3, tol) << delta;
     }
   }
+}
+
+// Refining a sliver far from the origin splits it at rounded midpoints, and a triangle can
+// fold to nothing: an error naming the medium's cell, not the refined mesh's triangle.
+TEST(Vem, RefinedSliverFoldingToNothingNamesItsCell) {
+  const Mesh m = chevron_square(3e-11, {1e5, -2e5});
+  ASSERT_GT(m.area[2], 0);
+  try {
+    refine_mesh(m, 2);
+    FAIL() << "no error";
+  } catch (const Input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a triangle of cell 2 (void 0) rounds to zero area"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(refine_mesh(chevron_square(3e-11), 2));  // at the origin it resolves
 }
