@@ -134,7 +134,7 @@ class Heuristic_packer : Placement_engine<K> {
   const std::vector<P>& locus(int el, const Candidate& cand, Locus_cache& cache);
   struct Point_entry;
   // One thread's scratch for evaluating pairs: its loci, points, polygon, what-if walk
-  // of the spaces, and counts (added to the stats by flush()).
+  // of the spaces, and counts (added to the stats by flush(), once per polygon).
   struct Pair_scratch {
     Locus_cache loci;
     std::vector<P> points;
@@ -432,7 +432,6 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
   }
   m_found.clear();
   evaluate_pair(el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
-  flush(m_main);
   for (Point_entry& e : m_found) {
     e.seq = m_seq++;
     m_heap.push(e);
@@ -514,8 +513,6 @@ void Heuristic_packer<K>::evaluate_jobs(const Polygon_entry& q) {
       e.seq = m_seq++;
       m_heap.push(e);
     }
-  flush(m_main);
-  flush(m_second);
   m_jobs.clear();
 }
 
@@ -640,9 +637,7 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
     // Clamped in double first: a short segment far from c gives ratios beyond int.
     const int lo = static_cast<int>(std::clamp(std::floor((u - w) / len * n), 0.0, n - 1.0));
     const int hi = static_cast<int>(std::clamp(std::ceil((u + w) / len * n), 0.0, n - 1.0));
-    for (int k = lo; k <= hi; ++k) {
-      mark_dirty(-1 - (k0 + k));
-    }
+    for (int k = lo; k <= hi; ++k) mark_dirty(-1 - (k0 + k));
   }
 }
 
@@ -851,6 +846,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   }
   if (!m_out.stats.time_limited) settle(HUGE_VAL, q);
   if (m_eager) finish_floors(rekey);
+  flush(m_main);  // once per polygon, not per pair
+  flush(m_second);
   for (const auto& [sid, old] : rekey) {
     tier().queue.erase({old, sid});
     if (key_of(sid) == HUGE_VAL) {  // no room near it: retired here and in the tiers above
