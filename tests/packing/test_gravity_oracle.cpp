@@ -121,23 +121,24 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAHoledConcaveDomainWithSlante
   }
 }
 
+// A WKT ring "(x y, ...)" of n vertices about c at angles dir 2 pi i / n + phase, radius
+// r_even or r_odd by the vertex's parity, closed.
+static std::string ring_text(Vec2 c, int n, double dir, double phase, double r_even, double r_odd) {
+  std::string ring = "(";
+  for (int i = 0; i <= n; ++i) {
+    const double t = dir * 2 * M_PI * (i % n) / n + phase, r = i % 2 ? r_odd : r_even;
+    ring += (i ? ", " : "") + std::to_string(c.x + r * std::cos(t)) + " " + std::to_string(c.y + r * std::sin(t));
+  }
+  return ring + ")";
+}
+
 // A round hole of 24 segments and a star of 10 (five convex pieces): pairs of segments of
 // one convex piece that share no end point are skipped (one_hole_piece); the oracle
 // intersects every pair. Density's retirement of particles by their spaces' areas failed
 // here (a particle retired that a polygon could still touch, seed 5), and is now off
 // where a hole is not convex.
 TEST(Heuristics, NoValidPositionBeatsTheChosenOneAroundRoundAndStarHoles) {
-  std::string holes;
-  for (int star = 0; star < 2; ++star) {
-    const Vec2 c = star ? Vec2{28, 26} : Vec2{14, 12};
-    const int n = star ? 10 : 24;
-    holes += ", (";
-    for (int i = 0; i <= n; ++i) {
-      const double t = -2 * M_PI * (i % n) / n, r = star && i % 2 ? 3 : 6.5;
-      holes += (i ? ", " : "") + std::to_string(c.x + r * std::cos(t)) + " " + std::to_string(c.y + r * std::sin(t));
-    }
-    holes += ")";
-  }
+  const std::string holes = ", " + ring_text({14, 12}, 24, -1, 0, 6.5, 6.5) + ", " + ring_text({28, 26}, 10, -1, 0, 6.5, 3);
   const std::string dom = R"j("domain": {"wkt": "POLYGON((0 0, 40 0, 40 40, 0 40, 0 0))j" + holes + R"j()"})j";
   for (const char* method : kMethods) {
     const Scene s = scene(dom, 5, std::string(R"(, "method": ")") + method + "\"");
@@ -150,12 +151,8 @@ TEST(Heuristics, NoValidPositionBeatsTheChosenOneAroundRoundAndStarHoles) {
 
 // A star-shaped container (the outer ring non-convex at five notches), three seeds.
 TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAStar) {
-  std::string ring = "(";
-  for (int i = 0; i <= 10; ++i) {
-    const double t = 2 * M_PI * (i % 10) / 10 + 0.3, r = i % 2 ? 14 : 30;
-    ring += (i ? ", " : "") + std::to_string(30 + r * std::cos(t)) + " " + std::to_string(30 + r * std::sin(t));
-  }
-  const std::string dom = R"j("domain": {"wkt": "POLYGON()j" + ring + R"j())"})j";
+  const std::string ring = ring_text({30, 30}, 10, 1, 0.3, 30, 14);
+  const std::string dom = R"j("domain": {"wkt": "POLYGON()j" + ring + R"j()"})j";
   for (const char* method : kMethods)
     for (int seed : {2, 3, 4}) {
       const Scene s = scene(dom, seed, std::string(R"(, "method": ")") + method + "\"");
