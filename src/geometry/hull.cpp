@@ -8,6 +8,18 @@ namespace afpack {
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 std::vector<Vec2> convex_hull_exact(const std::vector<Vec2>& pts) {
+  // Points that already form a strictly convex CCW polygon (every generated shape, twice
+  // each: 5 % of a gravity packing of jittered pentagons went to the sorts) are their own
+  // hull: the same points in the same order, from the one convex_hull_2 starts at (the
+  // smallest in x, then y).
+  if (pts.size() >= 3 && is_strictly_convex_ccw({pts.data(), static_cast<int>(pts.size())})) {
+    std::size_t s = 0;
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (pts[i].x < pts[s].x || (pts[i].x == pts[s].x && pts[i].y < pts[s].y)) s = i;
+    std::vector<Vec2> r(pts.begin() + static_cast<std::ptrdiff_t>(s), pts.end());
+    r.insert(r.end(), pts.begin(), pts.begin() + static_cast<std::ptrdiff_t>(s));
+    return r;
+  }
   std::vector<Epick::Point_2> in, out;
   in.reserve(pts.size());
   for (const Vec2& p : pts) in.emplace_back(p.x, p.y);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "exact_convex.h"
 
@@ -135,4 +136,40 @@ TEST(Locus, WrongLocusIsCaughtByTheOracle) {
   minkowski_locus<EK>(hex.view(), hex.view(), out);
   out[3] = EK::Point_2(out[3].x() * 1.001, out[3].y() * 1.001);
   EXPECT_FALSE(same_region(out, oracle_sum(hex.v, hex.v)));
+}
+
+TEST(Hull, EqualsCgalsHullVertexForVertex) {
+  // convex_hull_exact returns a strictly convex CCW input as it is, rotated to CGAL's
+  // start: the oracle is CGAL's hull on Epeck (no such shortcut), compared in order.
+  Rng rng(2027);
+  int own = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const int n = 3 + static_cast<int>(rng.below(30));
+    const double scale = std::pow(10.0, static_cast<double>(rng.below(13)) - 6), t0 = 6.283185307179586 * rng.uniform01();
+    const Vec2 at{scale * (rng.uniform01() - 0.5) * 1e3, scale * (rng.uniform01() - 0.5)};
+    std::vector<Vec2> pts;
+    for (int i = 0; i < n; ++i) {
+      const double a = t0 + 6.283185307179586 * (i + 0.4 * (rng.uniform01() - 0.5)) / n;
+      pts.push_back({at.x + scale * std::cos(a), at.y + scale * std::sin(a)});
+    }
+    if (t % 2 == 0) pts[0].x = pts[n - 1].x;  // ties in x for the start
+    switch (t % 5) {
+      case 1: std::reverse(pts.begin(), pts.end()); break;                       // clockwise
+      case 2: std::swap(pts[0], pts[n / 2]); break;                               // not in order
+      case 3: pts.push_back(pts[0]); break;                                       // a duplicate
+      case 4: pts.insert(pts.begin() + 1, 0.5 * (pts[0] + pts[1])); break;        // (nearly) collinear
+      default: break;
+    }
+    own += is_strictly_convex_ccw({pts.data(), static_cast<int>(pts.size())});
+    std::vector<oracle::EPoint> e;
+    for (const Vec2& p : pts) e.emplace_back(p.x, p.y);
+    const auto want = oracle::minkowski_difference_hull(e, {Vec2{0, 0}});
+    const auto got = convex_hull_exact(pts);
+    ASSERT_EQ(got.size(), want.size()) << "case " << t;
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      ASSERT_EQ(got[i].x, CGAL::to_double(want[i].x())) << "case " << t << " vertex " << i;
+      ASSERT_EQ(got[i].y, CGAL::to_double(want[i].y())) << "case " << t << " vertex " << i;
+    }
+  }
+  EXPECT_GT(own, 500);  // the shortcut was taken
 }

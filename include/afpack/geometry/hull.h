@@ -1,5 +1,6 @@
 // Exact convex hull of double points (CGAL Epick predicates): extreme points only,
-// so duplicates and collinear points are dropped. CCW, starting anywhere.
+// so duplicates and collinear points are dropped. CCW, from the smallest point in x,
+// then y (CGAL::convex_hull_2's order).
 #pragma once
 #include <vector>
 
