@@ -196,6 +196,13 @@ class Heuristic_packer : Placement_engine<K> {
     bool fruitful = true;   // its last evaluation had an unblocked candidate: no test due
   };
   Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
+  // Gravity tests its pairs' room only while the packing stands still: after a discard
+  // (a full container's tail of the list, where each polygon meets the same pairs and a
+  // dead pair's test, once, spares its loci and points for every later one). While
+  // polygons are placed, a pair is met once per polygon within a height band, and its
+  // test would be redone after every placement near it. A dead pair has no valid point
+  // (a valid centroid is room for both sources), so the packing is the same.
+  bool m_pair_tests = false;
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
   bool pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
   /// The clearance field over every particle placed so far (before a room search).
@@ -429,6 +436,14 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
     m_pair_room.insert(ka << 32 | kb);  // here: evaluate_pair only looks it up
     m_jobs.push_back({el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b)});
     return;
+  }
+  if (m_pair_tests) {
+    Pair_room& pr = *m_pair_room.insert(ka << 32 | kb).first;
+    if (!pair_has_room(el_a, el_b, pr, m_main)) {
+      ++m_main.without_room;
+      return;
+    }
+    pr.fruitful = false;  // its points are validated later (settle): the next such walk tests it
   }
   m_found.clear();
   evaluate_pair(el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
@@ -759,6 +774,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   const auto& ps = m_out.particles;
   std::vector<std::pair<int, double>> rekey;  // (source, old key): re-queued after the walk
   long visits = 0;
+  if (m_pair_tests) update_field();  // before the pairs' room tests read it (and before the helper starts)
   if (m_eager) start_floors();
   for (auto it = tier().queue.begin(); it != tier().queue.end(); ++it) {
     // --time-limit inside a polygon too: with many wall chunks (a long thin domain) one
@@ -1043,7 +1059,9 @@ Packing Heuristic_packer<K>::run() {
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
       // Its own inradius, less far more than a rounding repair's shrinking (< 4e-9).
       m_tier = tier_for(inradius_about(q.cand.view()) * (1 - 1e-8));
-      if (!place_one(q)) {
+      const bool placed = place_one(q);
+      m_pair_tests = !m_density && !placed;
+      if (!placed) {
         if (m_out.stats.time_limited) break;
         ++m_out.stats.discarded;
       }
