@@ -43,8 +43,9 @@
 //    within the pair's height band (its keys to the best so far) are intersected;
 //  - walls enter the queue in chunks of at most 2 R_max, so that a long wall's
 //    partners and room are found locally; a pair still uses the whole wall's locus;
-//  - gravity computes the floors placements dirtied at the start of the next polygon
-//    that walks their tier, on the idle core ahead of the walk (start_floors below).
+//  - gravity computes the floors placements dirtied during the next polygon that walks
+//    their tier, on the idle core, and they take effect after its walk (start_floors
+//    below).
 // Included only by packing/instantiate_<mode>.cpp.
 #pragma once
 #include <deque>
@@ -263,10 +264,16 @@ class Heuristic_packer : Placement_engine<K> {
     m_out.stats.room_evaluations += n.evaluations;
   }
   // Gravity: the floors of the sources placements dirtied since the tier's last polygon
-  // are computed at the start of its next one, all of them (eagerly), each once, by
-  // whoever claims it first: the walk when it reaches the source, or the helper thread
-  // on the idle core, in key order ahead of the walk. The same floors either way, so the
-  // packing does not depend on the timing (test Gravity.HelperThreadChangesNoPacking).
+  // are computed during its next one, all of them (eagerly), each once: by the helper
+  // thread on the idle core in key order while the packer walks, and those it has not
+  // reached by the walk's end by whichever of the two claims them first. They take
+  // effect after that walk, which uses the sources' old keys (lower bounds: keys only
+  // rise). The same keys whoever computed what, so the packing does not depend on the
+  // timing (test Gravity.HelperThreadChangesNoPacking). When the walk itself refreshed
+  // them as it reached them, the first floors it needed (the sources by the last
+  // placement, the lowest) were the helper's first too, and it waited for them or
+  // computed them: 17 % of its time at 10^5; now 1-2 % more visits and pairs, 10^5
+  // pentagons 10.1 -> 8.8 s (10^4 0.62 -> 0.65 s), the same packings.
   // Eager rather than when first reached (the lazy way, kept for density and a new
   // tier's first floors): at 10^4 pentagons the same packing, 1 % more room searches,
   // 5 % fewer visits.
@@ -308,9 +315,9 @@ class Heuristic_packer : Placement_engine<K> {
     return m_batch.floor[i];
   }
   void finish_floors(std::vector<std::pair<int, double>>& rekey);
-  /// Refreshes a dirty source's floor in the walk.
+  /// Refreshes a dirty source's floor in the walk (one not in the batch: density, or a
+  /// new tier's first).
   double floor_in_walk(int sid) {
-    if (m_eager && slot_of(sid) >= 0) return batch_floor(static_cast<std::size_t>(slot_of(sid)));
     update_field();
     Floor_counts n;
     const double f = room_floor(sid, n);
@@ -737,9 +744,7 @@ void Heuristic_packer<K>::finish_floors(std::vector<std::pair<int, double>>& rek
     const int sid = m_batch.sid[i];
     add_counts(m_batch.counts[i]);
     slot_of(sid) = -1;
-    char& dirty = tier().dirty(sid);
-    if (!dirty) continue;  // the walk took it
-    dirty = 0;
+    tier().dirty(sid) = 0;
     if (m_batch.floor[i] > key_of(sid)) {
       rekey.push_back({sid, key_of(sid)});
       key_of(sid) = m_batch.floor[i];
@@ -787,7 +792,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     double key = it->first;
     if (m_has_best && key > m_best_h + m_tie) break;
     char& dirty = tier().dirty(sid);
-    if (dirty) {
+    // A source in the batch keeps its old key (a lower bound) through this walk.
+    if (dirty && !(m_eager && slot_of(sid) >= 0)) {
       dirty = 0;
       const double f = floor_in_walk(sid);
       if (f > key) {
