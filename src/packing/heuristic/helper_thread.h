@@ -1,9 +1,9 @@
 // A second thread that runs one job per start() while the caller goes on: gravity's
 // room floors of the sources a placement dirtied, computed on the idle core during the
-// next walk (which uses their old keys), and density's source pairs (heuristic_impl.h). The job and the
-// caller share the work item by item (each item claimed by one of them), so the results
-// do not depend on the timing; the caller waits for the job before it changes anything
-// the job reads.
+// next walk (which uses their old keys), and density's source pairs (heuristic_impl.h).
+// The job and the caller share the work item by item (each item claimed by one of them),
+// so the results do not depend on the timing; the caller waits for the job before it
+// changes anything the job reads.
 // Included only by heuristic_impl.h.
 #pragma once
 #include <atomic>

@@ -269,11 +269,9 @@ class Heuristic_packer : Placement_engine<K> {
   // reached by the walk's end by whichever of the two claims them first. They take
   // effect after that walk, which uses the sources' old keys (lower bounds: keys only
   // rise). The same keys whoever computed what, so the packing does not depend on the
-  // timing (test Gravity.HelperThreadChangesNoPacking). When the walk itself refreshed
-  // them as it reached them, the first floors it needed (the sources by the last
-  // placement, the lowest) were the helper's first too, and it waited for them or
-  // computed them: 17 % of its time at 10^5; now 1-2 % more visits and pairs, 10^5
-  // pentagons 10.1 -> 8.8 s (10^4 0.62 -> 0.65 s), the same packings.
+  // timing (test Gravity.HelperThreadChangesNoPacking). Why not refresh them as the
+  // walk reaches them: the first it needs (beside the last placement, the lowest) are
+  // the helper's first too, so the walk waited for them (README, Torres's heuristics).
   // Eager rather than when first reached (the lazy way, kept for density and a new
   // tier's first floors): at 10^4 pentagons the same packing, 1 % more room searches,
   // 5 % fewer visits.
