@@ -42,14 +42,27 @@ struct Element {
   std::vector<Vec2> v;
 };
 
+// A cell with more vertices than this (a void along a boundary finer than the particles)
+// is assembled as linear elements on its triangulation: the virtual element couples every
+// pair of its vertices, n^2 entries and n^3 work (a void along a 30 000-vertex ring asked
+// for 7 GB and did not finish), where the triangles couple each vertex to its few
+// neighbours.
+constexpr std::size_t max_vem_vertices = 64;
+
 Element element(const Mesh& m, std::size_t cell) {
   Element e;
   const std::size_t n = m.cell_size(cell);
   e.v.resize(n);
   for (std::size_t i = 0; i < n; ++i) e.v[i] = m.points[m.cell(cell)[i]], e.c = e.c + e.v[i];
   e.c = (1.0 / static_cast<double>(n)) * e.c;
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t j = i + 1; j < n; ++j) e.h = std::max(e.h, norm(e.v[i] - e.v[j]));
+  if (n <= max_vem_vertices) {
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j) e.h = std::max(e.h, norm(e.v[i] - e.v[j]));
+  } else {  // the bounding box's diagonal, within sqrt 2 of the diameter (only a scale here)
+    Vec2 lo = e.v[0], hi = e.v[0];
+    for (const Vec2& q : e.v) lo = {std::min(lo.x, q.x), std::min(lo.y, q.y)}, hi = {std::max(hi.x, q.x), std::max(hi.y, q.y)};
+    e.h = norm(hi - lo);
+  }
   if (!(m.area[cell] > 0) || !(e.h > 0))
     throw Input_error("mesh: cell " + std::to_string(cell) + " (" + (m.kind[cell] == Mesh::particle ? "particle " + std::to_string(cell) : "void " + std::to_string(cell - m.particles)) +
                       ") has zero area: the diffusion problem cannot be solved on it");
@@ -90,11 +103,11 @@ void for_quadrature(const Element& e, F&& q) {
 // on linear fields, so the patch test still holds). Elsewhere |Pi| is O(1) (n = 3: 1).
 constexpr double max_projector = 1e3;
 
+// Linear elements on the triangles (indices into the cell's vertices): add(i, j, K_ij)
+// and add_load(i, f_i) for each triangle's entries.
+template <class Add, class Load>
 void linear_on_triangles(const Element& e, const std::vector<std::array<int, 3>>& tris, double k,
-                         const std::function<double(double, double)>& f, Eigen::MatrixXd& K, Eigen::VectorXd& load) {
-  const std::size_t n = e.v.size();
-  K = Eigen::MatrixXd::Zero(n, n);
-  load = Eigen::VectorXd::Zero(n);
+                         const std::function<double(double, double)>& f, Add&& add, Load&& add_load) {
   for (const auto& t : tris) {
     const Vec2 p[3] = {e.v[t[0]], e.v[t[1]], e.v[t[2]]};
     const double a2 = cross(p[1] - p[0], p[2] - p[0]);  // twice the area (CCW: > 0)
@@ -104,13 +117,13 @@ void linear_on_triangles(const Element& e, const std::vector<std::array<int, 3>>
       g[i] = (1.0 / a2) * Vec2{-d.y, d.x};
     }
     for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) K(t[i], t[j]) += k * 0.5 * a2 * dot(g[i], g[j]);
+      for (int j = 0; j < 3; ++j) add(t[i], t[j], k * 0.5 * a2 * dot(g[i], g[j]));
     if (f)
       for (const Qp& q : quad6) {
         const double l[3] = {1 - q.a - q.b, q.a, q.b};
         const Vec2 x = l[0] * p[0] + l[1] * p[1] + l[2] * p[2];
         const double fx = f(x.x, x.y) * q.w * 0.5 * a2;
-        for (int i = 0; i < 3; ++i) load[t[i]] += fx * l[i];
+        for (int i = 0; i < 3; ++i) add_load(t[i], fx * l[i]);
       }
   }
 }
@@ -128,14 +141,40 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
   // The sparsity pattern first, from the cells around each free node (no triplet list:
   // at 7e5 unknowns that list was 2e7 entries and a third of the assembly time).
   const std::size_t nc = m.cells();
-  std::vector<std::uint32_t> cell_first(np + 1, 0), cells_of;
+  std::vector<std::uint32_t> cell_first(np + 1, 0), cells_of, local_of;  // local_of: the node's index in the cell
   for (std::uint32_t v : m.cell_verts) ++cell_first[v + 1];
   for (std::size_t i = 0; i < np; ++i) cell_first[i + 1] += cell_first[i];
   cells_of.resize(m.cell_verts.size());
+  local_of.resize(m.cell_verts.size());
   {
     std::vector<std::uint32_t> fill(cell_first.begin(), cell_first.end() - 1);
     for (std::size_t c = 0; c < nc; ++c)
-      for (std::size_t i = 0; i < m.cell_size(c); ++i) cells_of[fill[m.cell(c)[i]]++] = static_cast<std::uint32_t>(c);
+      for (std::size_t i = 0; i < m.cell_size(c); ++i) {
+        const std::uint32_t k = fill[m.cell(c)[i]]++;
+        cells_of[k] = static_cast<std::uint32_t>(c);
+        local_of[k] = static_cast<std::uint32_t>(i);
+      }
+  }
+  // The cells with more than max_vem_vertices: their triangles, and per vertex its
+  // neighbours along them (CSR over the cell's vertices), for the pattern.
+  struct Big_cell {
+    std::vector<std::array<int, 3>> tris;
+    std::vector<int> first, nbr;
+  };
+  std::vector<Big_cell> big(nc);
+  for (std::size_t c = 0; c < nc; ++c) {
+    const std::size_t n = m.cell_size(c);
+    if (n <= max_vem_vertices) continue;
+    Big_cell& bc = big[c];
+    bc.tris = cell_triangles(m, c);
+    bc.first.assign(n + 1, 0);
+    for (const auto& t : bc.tris)
+      for (int a : t) bc.first[a + 1] += 2;
+    for (std::size_t i = 0; i < n; ++i) bc.first[i + 1] += bc.first[i];
+    bc.nbr.resize(bc.first[n]);
+    std::vector<int> fill(bc.first.begin(), bc.first.end() - 1);
+    for (const auto& t : bc.tris)
+      for (int a = 0; a < 3; ++a) bc.nbr[fill[t[a]]++] = t[(a + 1) % 3], bc.nbr[fill[t[a]]++] = t[(a + 2) % 3];
   }
   Eigen::SparseMatrix<double> A(s.unknowns, s.unknowns);  // column-major; symmetric, so rows = columns
   {
@@ -144,10 +183,18 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     for (std::size_t i = 0; i < np; ++i) {
       if (dof[i] < 0) continue;
       row.clear();
+      row.push_back(static_cast<int>(dof[i]));
       for (std::uint32_t k = cell_first[i]; k < cell_first[i + 1]; ++k) {
         const std::uint32_t c = cells_of[k];
-        for (std::size_t j = 0; j < m.cell_size(c); ++j)
+        auto couple = [&](std::size_t j) {
           if (dof[m.cell(c)[j]] >= 0) row.push_back(static_cast<int>(dof[m.cell(c)[j]]));
+        };
+        if (!big[c].tris.empty()) {
+          const Big_cell& bc = big[c];
+          for (int a = bc.first[local_of[k]]; a < bc.first[local_of[k] + 1]; ++a) couple(static_cast<std::size_t>(bc.nbr[a]));
+        } else {
+          for (std::size_t j = 0; j < m.cell_size(c); ++j) couple(j);
+        }
       }
       std::sort(row.begin(), row.end());
       row.erase(std::unique(row.begin(), row.end()), row.end());
@@ -171,6 +218,23 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     const Element e = element(m, c);
     const std::size_t n = e.v.size();
     for (std::size_t i = 0; i < n; ++i) grad_rows[m.cell_first[c] + i] = {e.pis(1, i) / e.h, e.pis(2, i) / e.h};
+    const std::uint32_t* ids = m.cell(c);
+    // Entry (i, j) of the cell's matrix, and entry i of its load, into the system.
+    auto add = [&](std::size_t i, std::size_t j, double v) {
+      const long r = dof[ids[i]];
+      if (r < 0) return;
+      const long q = dof[ids[j]];
+      if (q >= 0) entry(r, q) += v;
+      else b[r] -= v * p.g[ids[j]];
+    };
+    auto add_load = [&](std::size_t i, double v) {
+      if (dof[ids[i]] >= 0) b[dof[ids[i]]] += v;
+    };
+    if (!big[c].tris.empty()) {
+      linear_on_triangles(e, big[c].tris, p.k[c], p.f, add, add_load);
+      ++s.triangulated_cells;
+      continue;
+    }
     Eigen::MatrixXd D(n, 3);
     for (std::size_t i = 0; i < n; ++i) D(i, 0) = 1, D(i, 1) = (e.v[i].x - e.c.x) / e.h, D(i, 2) = (e.v[i].y - e.c.y) / e.h;
     Eigen::Matrix3d Gt = Eigen::Matrix3d::Zero();
@@ -180,7 +244,11 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     Eigen::MatrixXd K;
     Eigen::VectorXd load;
     if (n > 3 && Pi.cwiseAbs().maxCoeff() > max_projector) {
-      linear_on_triangles(e, cell_triangles(m, c), p.k[c], p.f, K, load);
+      K = Eigen::MatrixXd::Zero(n, n);
+      load = Eigen::VectorXd::Zero(n);
+      linear_on_triangles(
+          e, cell_triangles(m, c), p.k[c], p.f, [&](std::size_t i, std::size_t j, double v) { K(i, j) += v; },
+          [&](std::size_t i, double v) { load[i] += v; });
       ++s.triangulated_cells;
     } else {
       const Eigen::MatrixXd IP = Eigen::MatrixXd::Identity(n, n) - Pi;
@@ -192,16 +260,9 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
           for (std::size_t i = 0; i < n; ++i) load[i] += fx * (e.pis(0, i) + e.pis(1, i) * mx + e.pis(2, i) * my);
         });
     }
-    const std::uint32_t* ids = m.cell(c);
     for (std::size_t i = 0; i < n; ++i) {
-      const long r = dof[ids[i]];
-      if (r < 0) continue;
-      b[r] += load[i];
-      for (std::size_t j = 0; j < n; ++j) {
-        const long q = dof[ids[j]];
-        if (q >= 0) entry(r, q) += K(i, j);
-        else b[r] -= K(i, j) * p.g[ids[j]];
-      }
+      add_load(i, load[i]);
+      for (std::size_t j = 0; j < n; ++j) add(i, j, K(i, j));
     }
   }
   s.nonzeros = A.nonZeros();

@@ -347,3 +347,52 @@ TEST(Vem, RefinedSliverFoldingToNothingNamesItsCell) {
   }
   EXPECT_NO_THROW(refine_mesh(chevron_square(3e-11), 2));  // at the origin it resolves
 }
+
+// A cell with many vertices (a void along a boundary finer than the particles) is
+// assembled as linear elements on its triangulation, which couples each vertex to its
+// few neighbours: the virtual element would couple every pair (n^2 entries, n^3 work; a
+// void along a 30 000-vertex ring asked for 7 GB and did not finish). A disc of 3 000
+// vertices inside a square, the four cells between them with 752 vertices each: the
+// patch test holds, and the matrix has a few entries per unknown.
+TEST(Vem, CellsWithManyVerticesStaySparseAndPassThePatchTest) {
+  const int quarter = 750, n = 4 * quarter;
+  Mesh m;
+  const double pi = 3.141592653589793;
+  for (int k = 0; k < 4; ++k) m.points.push_back({2 * std::cos(pi / 4 + k * pi / 2) * std::sqrt(2.0), 2 * std::sin(pi / 4 + k * pi / 2) * std::sqrt(2.0)});
+  for (int i = 0; i < n; ++i) m.points.push_back({std::cos(pi / 4 + 2 * pi * i / n), std::sin(pi / 4 + 2 * pi * i / n)});
+  auto on_disc = [&](int i) { return static_cast<std::uint32_t>(4 + (i % n + n) % n); };
+  for (int i = 0; i < n; ++i) m.cell_verts.push_back(on_disc(i));  // the disc, CCW
+  m.cell_first.push_back(static_cast<std::uint32_t>(m.cell_verts.size()));
+  m.kind.push_back(Mesh::particle);
+  for (int k = 0; k < 4; ++k) {  // corner k, corner k + 1, then the arc from k + 1 back to k
+    m.cell_verts.push_back(static_cast<std::uint32_t>(k));
+    m.cell_verts.push_back(static_cast<std::uint32_t>((k + 1) % 4));
+    for (int j = quarter; j >= 0; --j) m.cell_verts.push_back(on_disc(k * quarter + j));
+    m.cell_first.push_back(static_cast<std::uint32_t>(m.cell_verts.size()));
+    m.kind.push_back(Mesh::void_cell);
+  }
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    double a = 0;
+    for (std::size_t i = 0; i < m.cell_size(c); ++i)
+      a += cross(m.points[m.cell(c)[i]], m.points[m.cell(c)[(i + 1) % m.cell_size(c)]]);
+    ASSERT_GT(a, 0) << "cell " << c;
+    m.area.push_back(0.5 * a);
+  }
+  m.particles = 1, m.voids = 4;
+  m.boundary_verts = {0, 1, 2, 3};
+  m.boundary_first = {0, 4};
+  m.boundary_ring = {{0, 0}};
+  auto g = [](double x, double y) { return 1 + 2 * x - 3 * y; };
+  const Vem_problem p = dirichlet_all(m, 2.5, g);
+  const Vem_solution s = solve_vem(m, p);
+  EXPECT_EQ(s.triangulated_cells, 5);
+  EXPECT_EQ(s.unknowns, n);
+  EXPECT_LE(s.nonzeros, 7 * s.unknowns);  // the virtual element: n^2 = 9e6 for the disc alone
+  double worst = 0;
+  for (std::size_t i = 0; i < m.points.size(); ++i) worst = std::max(worst, std::abs(s.u[i] - g(m.points[i].x, m.points[i].y)));
+  EXPECT_LE(worst, 1e-9);
+  for (std::size_t c = 0; c < m.cells(); ++c) {
+    EXPECT_NEAR(s.grad[c].x, 2, 1e-7) << "cell " << c;
+    EXPECT_NEAR(s.grad[c].y, -3, 1e-7) << "cell " << c;
+  }
+}
