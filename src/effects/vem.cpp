@@ -230,7 +230,7 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     auto add_load = [&](std::size_t i, double v) {
       if (dof[ids[i]] >= 0) b[dof[ids[i]]] += v;
     };
-    if (!big[c].tris.empty()) {
+    if (!big[c].tris.empty()) {  // many vertices (see max_vem_vertices)
       linear_on_triangles(e, big[c].tris, p.k[c], p.f, add, add_load);
       ++s.triangulated_cells;
       continue;
@@ -241,25 +241,19 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     // G~ = G with its first row zeroed: the gradient part of G, (grad m_a, grad m_b) |E| / h^2.
     Gt(1, 1) = Gt(2, 2) = m.area[c] / (e.h * e.h);
     const Eigen::MatrixXd Pi = D * e.pis;
-    Eigen::MatrixXd K;
-    Eigen::VectorXd load;
     if (n > 3 && Pi.cwiseAbs().maxCoeff() > max_projector) {
-      K = Eigen::MatrixXd::Zero(n, n);
-      load = Eigen::VectorXd::Zero(n);
-      linear_on_triangles(
-          e, cell_triangles(m, c), p.k[c], p.f, [&](std::size_t i, std::size_t j, double v) { K(i, j) += v; },
-          [&](std::size_t i, double v) { load[i] += v; });
+      linear_on_triangles(e, cell_triangles(m, c), p.k[c], p.f, add, add_load);
       ++s.triangulated_cells;
-    } else {
-      const Eigen::MatrixXd IP = Eigen::MatrixXd::Identity(n, n) - Pi;
-      K = p.k[c] * (e.pis.transpose() * Gt * e.pis + IP.transpose() * IP);
-      load = Eigen::VectorXd::Zero(n);
-      if (p.f)
-        for_quadrature(e, [&](double x, double y, double w) {
-          const double fx = p.f(x, y) * w, mx = (x - e.c.x) / e.h, my = (y - e.c.y) / e.h;
-          for (std::size_t i = 0; i < n; ++i) load[i] += fx * (e.pis(0, i) + e.pis(1, i) * mx + e.pis(2, i) * my);
-        });
+      continue;
     }
+    const Eigen::MatrixXd IP = Eigen::MatrixXd::Identity(n, n) - Pi;
+    const Eigen::MatrixXd K = p.k[c] * (e.pis.transpose() * Gt * e.pis + IP.transpose() * IP);
+    Eigen::VectorXd load = Eigen::VectorXd::Zero(n);
+    if (p.f)
+      for_quadrature(e, [&](double x, double y, double w) {
+        const double fx = p.f(x, y) * w, mx = (x - e.c.x) / e.h, my = (y - e.c.y) / e.h;
+        for (std::size_t i = 0; i < n; ++i) load[i] += fx * (e.pis(0, i) + e.pis(1, i) * mx + e.pis(2, i) * my);
+      });
     for (std::size_t i = 0; i < n; ++i) {
       add_load(i, load[i]);
       for (std::size_t j = 0; j < n; ++j) add(i, j, K(i, j));
