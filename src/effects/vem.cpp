@@ -44,7 +44,7 @@ struct Element {
 
 // A cell with more vertices than this (a void along a boundary finer than the particles)
 // is assembled as linear elements on its triangulation: the virtual element couples every
-// pair of its vertices, n^2 entries and n^3 work (a void along a 30 000-vertex ring asked
+// pair of its vertices, n^2 entries and n^3 work (a void along a 20 000-vertex ring asked
 // for 7 GB and did not finish), where the triangles couple each vertex to its few
 // neighbours.
 constexpr std::size_t max_vem_vertices = 64;

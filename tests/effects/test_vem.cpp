@@ -351,7 +351,7 @@ TEST(Vem, RefinedSliverFoldingToNothingNamesItsCell) {
 // A cell with many vertices (a void along a boundary finer than the particles) is
 // assembled as linear elements on its triangulation, which couples each vertex to its
 // few neighbours: the virtual element would couple every pair (n^2 entries, n^3 work; a
-// void along a 30 000-vertex ring asked for 7 GB and did not finish). A disc of 3 000
+// void along a 20 000-vertex ring asked for 7 GB and did not finish). A disc of 3 000
 // vertices inside a square, the four cells between them with 752 vertices each: the
 // patch test holds, and the matrix has a few entries per unknown.
 TEST(Vem, CellsWithManyVerticesStaySparseAndPassThePatchTest) {
