@@ -290,7 +290,12 @@ def main():
         path = os.path.join(opt["--dir"], name + ".json")
         out = os.path.join(opt["--dir"], name)
         with open(path, "w") as f: json.dump(s, f)
-        p = subprocess.run([opt["--bin"], "pack", path, "--out", out, "--quiet"], capture_output=True, text=True, timeout=300)
+        try:  # a hang is a failure of this scene, not the end of the run
+            p = subprocess.run([opt["--bin"], "pack", path, "--out", out, "--quiet"], capture_output=True, text=True, timeout=300)
+        except subprocess.TimeoutExpired:
+            print("FAIL %s %s/%s timed out after 300 s" % (name, s["method"], s["kernel"]))
+            failed += 1
+            continue
         try:
             r = json.load(open(os.path.join(out, "report.json")))
         except Exception:

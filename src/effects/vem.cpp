@@ -161,11 +161,13 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     std::vector<std::array<int, 3>> tris;
     std::vector<int> first, nbr;
   };
-  std::vector<Big_cell> big(nc);
+  std::vector<Big_cell> big;
+  std::vector<int> big_of(nc, -1);  // per cell: its index in `big`, or -1
   for (std::size_t c = 0; c < nc; ++c) {
     const std::size_t n = m.cell_size(c);
     if (n <= max_vem_vertices) continue;
-    Big_cell& bc = big[c];
+    big_of[c] = static_cast<int>(big.size());
+    Big_cell& bc = big.emplace_back();
     bc.tris = cell_triangles(m, c);
     bc.first.assign(n + 1, 0);
     for (const auto& t : bc.tris)
@@ -189,8 +191,8 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
         auto couple = [&](std::size_t j) {
           if (dof[m.cell(c)[j]] >= 0) row.push_back(static_cast<int>(dof[m.cell(c)[j]]));
         };
-        if (!big[c].tris.empty()) {
-          const Big_cell& bc = big[c];
+        if (big_of[c] >= 0) {
+          const Big_cell& bc = big[big_of[c]];
           for (int a = bc.first[local_of[k]]; a < bc.first[local_of[k] + 1]; ++a) couple(static_cast<std::size_t>(bc.nbr[a]));
         } else {
           for (std::size_t j = 0; j < m.cell_size(c); ++j) couple(j);
@@ -230,8 +232,8 @@ Vem_solution solve_vem(const Mesh& m, const Vem_problem& p, long direct_limit) {
     auto add_load = [&](std::size_t i, double v) {
       if (dof[ids[i]] >= 0) b[dof[ids[i]]] += v;
     };
-    if (!big[c].tris.empty()) {  // many vertices (see max_vem_vertices)
-      linear_on_triangles(e, big[c].tris, p.k[c], p.f, add, add_load);
+    if (big_of[c] >= 0) {  // many vertices (see max_vem_vertices)
+      linear_on_triangles(e, big[big_of[c]].tris, p.k[c], p.f, add, add_load);
       ++s.triangulated_cells;
       continue;
     }

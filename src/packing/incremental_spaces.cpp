@@ -63,18 +63,7 @@ double Incremental_spaces::arc_value(const Element& e, double s0, Vec2 p0, doubl
   return cross(p0, e.v[k]) + mid + cross(e.v[i1], p1);
 }
 
-Incremental_spaces::Incremental_spaces(Vec2 origin, double scale)
-    : m_origin(origin), m_same(1e-9 * scale), m_q(std::make_unique<Walk>()) {}
-Incremental_spaces::Incremental_spaces(Incremental_spaces&&) noexcept = default;
-Incremental_spaces& Incremental_spaces::operator=(Incremental_spaces&&) noexcept = default;
-Incremental_spaces::~Incremental_spaces() = default;
-
-void Incremental_spaces::set_polygon(Poly_view q) { set_polygon(q, *m_q); }
 void Incremental_spaces::set_polygon(Poly_view q, Walk& w) const { walk_into(q.p, q.n, true, w.e); }
-Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge) const { return touch(e, edge, *m_q); }
-double Incremental_spaces::score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const {
-  return score(ea, ta, eb, tb, no_cut, *m_q);
-}
 
 Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, const Walk& q) const {
   const std::vector<Vec2>& a = m_elems[e].v;
@@ -206,8 +195,8 @@ void Incremental_spaces::link(int ex, double sx, Vec2 px, int ey, double sy, Vec
   }
 }
 
-int Incremental_spaces::insert(int ea, const Touch& ta, int eb, const Touch& tb) {
-  const int e = add_element(m_q->e);
+int Incremental_spaces::insert(int ea, const Touch& ta, int eb, const Touch& tb, const Walk& w) {
+  const int e = add_element(w.e);
   link(e, ta.s_q, ta.p_q, ea, ta.s_elem, ta.p_elem);
   if (!one_point(ea, ta, eb, tb)) link(e, tb.s_q, tb.p_q, eb, tb.s_elem, tb.p_elem);
   return e;

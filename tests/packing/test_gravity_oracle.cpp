@@ -210,13 +210,14 @@ TEST(Spaces, IncrementalCyclesAreTheSpacesRebuiltFromScratch) {
         }
       std::vector<int> elem;
       std::vector<std::vector<Vec2>> placed;
+      Incremental_spaces::Walk walk;
       for (std::size_t k = 0; k < pk.particles.count(); ++k) {
         const Poly_view v = pk.particles.poly(k);
         auto at = [&](int src) { return src >= 0 ? std::pair<int, int>{elem[src], -1} : seg[-1 - src]; };
         const auto [ea, wa] = at(pk.sources[k][0]);
         const auto [eb, wb] = at(pk.sources[k][1]);
-        sp.set_polygon(v);
-        elem.push_back(sp.insert(ea, sp.touch(ea, wa), eb, sp.touch(eb, wb)));
+        sp.set_polygon(v, walk);
+        elem.push_back(sp.insert(ea, sp.touch(ea, wa, walk), eb, sp.touch(eb, wb, walk), walk));
         placed.emplace_back(v.p, v.p + v.n);
       }
       std::vector<double> inc = sp.cycle_areas();

@@ -20,7 +20,6 @@
 #pragma once
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <utility>
 #include <vector>
 
@@ -40,33 +39,26 @@ class Incremental_spaces {
   /// origin: near the domain (the shoelace sums are taken about it, for precision);
   /// scale: the domain's size (two touches of one element closer than 1e-9 of it are
   /// one point).
-  Incremental_spaces(Vec2 origin, double scale);
-  Incremental_spaces(Incremental_spaces&&) noexcept;
-  Incremental_spaces& operator=(Incremental_spaces&&) noexcept;
-  ~Incremental_spaces();
+  Incremental_spaces(Vec2 origin, double scale) : m_origin(origin), m_same(1e-9 * scale) {}
 
   /// A domain ring (domain on its left), unlinked; returns its element id.
   int add_ring(const std::vector<Vec2>& ring);
-  /// A polygon walked for touch() and score(): several threads may score what-ifs at
-  /// once, each with a walk of its own.
+  /// A polygon walked once for touch(), score() and insert(): the caller's scratch, so
+  /// that several threads may score what-ifs at once, each with a walk of its own.
   class Walk;
-  /// The polygon q (CCW, in place) that touch(), score() and insert() work on, walked
-  /// once for all of them.
-  void set_polygon(Poly_view q);
+  /// Walks the polygon q (CCW, in place) into w.
   void set_polygon(Poly_view q, Walk& w) const;
-  /// Where the polygon touches element e; for a ring, only its edge `edge` (a wall
-  /// segment) is considered.
-  Touch touch(int e, int edge) const;
+  /// Where the walked polygon touches element e; for a ring, only its edge `edge` (a
+  /// wall segment) is considered.
   Touch touch(int e, int edge, const Walk& w) const;
   /// Torres's density score of the polygon linked to (ea, ta) and (eb, tb): the smaller
   /// area of the spaces it would cut its space into. An insertion that cuts nothing
   /// scores the area left in its space (or, between two untouched obstacles, `no_cut`).
-  double score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut) const;
   double score(int ea, const Touch& ta, int eb, const Touch& tb, double no_cut, const Walk& w) const;
-  /// Inserts the polygon linked to its two sources; returns its element id. Two touches of one
-  /// element at one point (a corner vertex of two walls: at a convex one, the only way
-  /// to touch both) are one link.
-  int insert(int ea, const Touch& ta, int eb, const Touch& tb);
+  /// Inserts the walked polygon linked to its two sources; returns its element id. Two
+  /// touches of one element at one point (a corner vertex of two walls: at a convex one,
+  /// the only way to touch both) are one link.
+  int insert(int ea, const Touch& ta, int eb, const Touch& tb, const Walk& w);
 
   /// The largest area of the spaces element e faces (0 if it faces none).
   double largest_adjacent(int e) const;
@@ -123,7 +115,6 @@ class Incremental_spaces {
   std::vector<Element> m_elems;
   std::vector<Arc> m_arcs;
   std::uint32_t m_seq = 0;
-  std::unique_ptr<Walk> m_q;  // the polygon of set_polygon (scratch, no allocation per call)
   std::uint64_t m_rng = 0x9E3779B97F4A7C15ull;
 };
 

@@ -307,10 +307,10 @@ class Heuristic_packer : Placement_engine<K> {
     int expected = 0;
     return m_batch.state[i].compare_exchange_strong(expected, 1, std::memory_order_acq_rel);
   }
-  double batch_floor(std::size_t i) {
+  // Slot i done: computed here if neither thread has claimed it, else waited for.
+  void complete_slot(std::size_t i) {
     if (claim(i)) compute_slot(i);
     else while (m_batch.state[i].load(std::memory_order_acquire) != 2) cpu_relax();
-    return m_batch.floor[i];
   }
   void finish_floors(std::vector<std::pair<int, double>>& rekey);
   /// Refreshes a dirty source's floor in the walk (one not in the batch: density, or a
@@ -735,7 +735,7 @@ void Heuristic_packer<K>::start_floors() {
 template <class K>
 void Heuristic_packer<K>::finish_floors(std::vector<std::pair<int, double>>& rekey) {
   const std::size_t n = m_batch.sid.size();
-  for (std::size_t i = 0; i < n; ++i) batch_floor(i);  // those neither has claimed yet, here
+  for (std::size_t i = 0; i < n; ++i) complete_slot(i);
   if (m_helper_running) m_helper->wait();               // it reads nothing once this returns
   m_helper_running = false;
   for (std::size_t i = 0; i < n; ++i) {
@@ -898,8 +898,9 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
     const Poly_view v{m_tmp.data(), (int)m_tmp.size()};
     const auto [ea, wa] = space_of(m_best_a);
     const auto [eb, wb] = space_of(m_best_b);
-    m_spaces.set_polygon(v);
-    m_part_elem.push_back(m_spaces.insert(ea, m_spaces.touch(ea, wa), eb, m_spaces.touch(eb, wb)));
+    Incremental_spaces::Walk& w = m_main.walk;
+    m_spaces.set_polygon(v, w);
+    m_part_elem.push_back(m_spaces.insert(ea, m_spaces.touch(ea, wa, w), eb, m_spaces.touch(eb, wb, w), w));
   }
   m_out.sources.push_back({m_best_a <= -10 ? -1 - wall_of(m_best_a) : m_best_a,
                            m_best_b <= -10 ? -1 - wall_of(m_best_b) : m_best_b});
