@@ -11,8 +11,8 @@ up to 5. Every method; kernels filtered, exact and fast. Each scene is packed wi
 `afpack pack` and reported with its exit code, particles, density, certification and
 room left. A line starts with FAIL where a filtered or exact packing is not certified,
 a front form stopped before max_particles with room left, the density is outside (0, 1),
-or there is no report (any error but "no particle fits in the domain": a mesh that cannot
-be built is one). Exit 1 if any line
+or there is no report (any error but "no particle fits in the domain" or, for the
+heuristics, "placed none of the" polygons of their list: a mesh that cannot be built is one). Exit 1 if any line
 failed. `--family touching`: MULTIPOLYGONs whose polygons touch at points, meshed (see
 touching_scene). `--family fine`: boundaries finer than the particles (see fine_scene).
 `--family extreme`: tight domains, corridors, sieves; needles and slivers (see extreme_scene).
@@ -299,7 +299,11 @@ def main():
         try:
             r = json.load(open(os.path.join(out, "report.json")))
         except Exception:
-            if p.returncode == 2 and "no particle fits in the domain" in p.stderr:  # a clear error, as it should be
+            # Clear errors, as they should be: nothing of the distribution fits, or none of
+            # a heuristic's list (each polygon tried once, in its drawn orientation: a
+            # short list in a tight domain).
+            if p.returncode == 2 and ("no particle fits in the domain" in p.stderr or
+                                      "heuristic placed none of the" in p.stderr):
                 print("%s rc=2 %s/%s no particle fits" % (name, s["method"], s["kernel"]))
                 continue
             print("FAIL %s rc=%d %s/%s no report: %s" % (name, p.returncode, s["method"], s["kernel"], p.stderr.strip()[-200:]))

@@ -184,7 +184,9 @@ TEST(Penetration, AtLeastAgreesWithTheFullSat) {
     const double d = penetration_depth(pv(a), pv(b));
     if (!(d > 0)) continue;
     ++deep;
-    for (double f : {0.01, 0.5, 0.999999, 1.000001, 2.0}) {
+    // Within 1e-13 and 1e-15 of the depth the double tests cannot decide and hand over
+    // to the long double SAT (a wrong answer there fails).
+    for (double f : {0.01, 0.5, 0.999999, 1 - 1e-13, 1 - 1e-15, 1 + 1e-15, 1 + 1e-13, 1.000001, 2.0}) {
       const double t = f * d;
       EXPECT_EQ(penetrates_at_least(pv(a), pv(b), t), d >= t) << "iteration " << it << " t/d " << f;
       EXPECT_EQ(penetrates_at_least(pv(b), pv(a), t), d >= t) << "iteration " << it << " t/d " << f << " swapped";
