@@ -479,6 +479,7 @@ int cmd_pack(int argc, char** argv) {
                       {"container_area", container}, {"candidates_validated", st.attempts},
                       {"sources_visited", st.sources_visited}, {"pairs_evaluated", st.pairs_evaluated},
                       {"pairs_without_room", st.pairs_without_room}, {"pair_room_tests", st.pair_room_tests},
+                      {"pairs_too_tight", st.pairs_too_tight}, {"pair_clearance_tests", st.pair_clearance_tests},
                       {"sources_retired", st.deactivated},
                       {"room_tests", st.room_sweeps}, {"room_reused", st.room_reuses},
                       {"key_tiers", st.key_tiers}};

@@ -478,6 +478,50 @@ double lowest_room(const Clearance_field& f, double threshold, Vec2 lo, Vec2 hi,
   return result;
 }
 
+double highest_clearance(const Clearance_field& f, Vec2 lo, Vec2 hi, double resolution, long* evaluations,
+                         const Room_near* near, const Room_near* near2) {
+  // Best-first by the cells' upper bounds (Cell's order, a max-heap): the first cell
+  // popped at the resolution has the largest bound of all cells left, and the cells
+  // dropped lie beyond reach or below a clearance attained within reach.
+  thread_local std::vector<Cell> heap;
+  heap.clear();
+  const double half = 0.5 * std::max(hi.x - lo.x, hi.y - lo.y) * (1 + 1e-12);
+  Cell root{0.5 * (lo + hi), half, 0, 0, -1};
+  root.ub = f.cell_bound(root.c, half, -HUGE_VAL, root.g, root.j);
+  long evals = 1;
+  heap.push_back(root);
+  double attained = -HUGE_VAL;  // the largest g at a centre within reach (a lower bound of the maximum)
+  auto within = [&](Vec2 p) { return !(near && beyond(*near, p, 0)) && !(near2 && beyond(*near2, p, 0)); };
+  if (within(root.c)) attained = root.g;
+  double result = -HUGE_VAL;  // no cell within reach: no point there at all
+  while (!heap.empty()) {
+    std::pop_heap(heap.begin(), heap.end());
+    const Cell cell = heap.back();
+    heap.pop_back();
+    if (cell.half <= resolution) {
+      result = cell.ub;
+      break;
+    }
+    const double h = 0.5 * cell.half;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2 p = child_centre(cell.c, cell.half, k);
+      if ((near && beyond(*near, p, h)) || (near2 && beyond(*near2, p, h))) continue;
+      Cell kid{p, h, 0, 0, cell.j};
+      kid.ub = f.cell_bound(p, h, -HUGE_VAL, kid.g, kid.j);
+      ++evals;
+      if (within(p)) attained = std::max(attained, kid.g);
+      if (kid.ub < attained) continue;  // the maximum is at least `attained`, above anything here
+      heap.push_back(kid);
+      std::push_heap(heap.begin(), heap.end());
+    }
+  }
+  // Every cell pruned: none within reach, or all below the clearance attained at a
+  // centre within reach (the maximum, to rounding).
+  if (result == -HUGE_VAL) result = attained;
+  if (evaluations) *evaluations += evals;
+  return result;
+}
+
 int room_block_level(const Clearance_field& f, double threshold) {
   Vec2 c;
   double half;

@@ -427,3 +427,57 @@ TEST(RoomSearch, LowestRoomNearTwoSourcesBoundsTheRoomWithinReachOfBoth) {
   std::printf("room near two sources: %ld pairs, %ld without room (%ld of them with room near each alone), %ld sample points\n",
               pairs, dead, dead_but_not_alone, samples);
 }
+
+// highest_clearance over the points within reach of two sources (the gravity heuristic's
+// pair_fits after a discard: a pair is skipped for a polygon whose inradius exceeds the
+// bound). The claims: the bound is at least the clearance of every sample point within
+// reach of both, and (for most pairs: where the points within reach of both form a thin
+// lens the samples miss its best part) at most the largest sampled clearance plus 1.5
+// resolutions and the samples' spacing (g is 1-Lipschitz). Same pairs and oracle as above.
+TEST(RoomSearch, HighestClearanceNearTwoSourcesBoundsEverySampleWithinReach) {
+  const Floor_setting fs;
+  const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
+  const std::size_t m = ps.count() / 2, sources = ps.count() * 3 / 5;
+  Clearance_field f(loc, 2 * R);
+  f.update(prefix(ps, m));
+  const double res = 0.005 * threshold, step = 0.25;
+  long samples = 0, pairs = 0, sampled = 0, tight = 0, below = 0;
+  auto near_of = [&fs](std::size_t i) {
+    Room_near n;
+    n.reach = fs.R, n.poly = fs.ps.poly(i), n.centre = fs.ps.center[i], n.radius = fs.ps.radius[i];
+    return n;
+  };
+  for (std::size_t i = 0; i < sources; i += 3)
+    for (std::size_t j = i + 1; j < sources; ++j) {
+      if (norm(ps.center[i] - ps.center[j]) > 2 * R + ps.radius[i] + ps.radius[j]) continue;
+      const Room_near a = near_of(i), b = near_of(j);
+      Vec2 lo_a, hi_a, lo_b, hi_b;
+      box_around(a.poly, R, lo_a, hi_a);
+      box_around(b.poly, R, lo_b, hi_b);
+      const Vec2 lo{std::max(lo_a.x, lo_b.x), std::max(lo_a.y, lo_b.y)}, hi{std::min(hi_a.x, hi_b.x), std::min(hi_a.y, hi_b.y)};
+      if (!(lo.x <= hi.x && lo.y <= hi.y)) continue;
+      const double u = highest_clearance(f, lo, hi, res, nullptr, &a, &b);
+      ++pairs;
+      double best = -HUGE_VAL;
+      for (double x = lo.x; x <= hi.x; x += step)
+        for (double y = lo.y; y <= hi.y; y += step) {
+          const Vec2 q{x, y};
+          if (distance_to(q, a.poly) > R || distance_to(q, b.poly) > R) continue;
+          const double g = f.eval(q);
+          ++samples;
+          best = std::max(best, g);
+          EXPECT_LE(g, u + 1e-9 * R) << "pair " << i << ", " << j << " at " << x << ", " << y;
+        }
+      if (best > -HUGE_VAL) {
+        ++sampled;
+        tight += u <= best + 1.5 * res + step;
+      }
+      below += u < threshold;
+    }
+  EXPECT_GT(samples, 1000);
+  EXPECT_GT(below, pairs / 10);  // pairs where no polygon of the list's least inradius fits
+  EXPECT_GT(sampled, pairs / 2);
+  EXPECT_GE(tight, sampled * 3 / 4);
+  std::printf("highest clearance near two sources: %ld pairs, %ld below the threshold, %ld of %ld sampled ones within "
+              "1.5 resolutions and a spacing of a sample, %ld samples\n", pairs, below, tight, sampled, samples);
+}

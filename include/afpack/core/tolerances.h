@@ -61,6 +61,10 @@ constexpr double touch_report = 1e-9;
 /// Gravity heuristic: the resolution of a source's room floor (lowest_room), relative to
 /// the smallest inradius to come. Coarser is cheaper and only lowers the bound.
 constexpr double room_floor_resolution = 0.02;
+/// Gravity after a discard: the resolution of a pair's highest clearance
+/// (highest_clearance), relative to the same inradius. The bound exceeds the clearance
+/// by up to 1.5 times it; the jittered pentagons' inradii span 13 %.
+constexpr double pair_clearance_resolution = 0.005;
 
 /// Largest coordinate magnitude a domain may have: the double filters' static error
 /// bounds need products of coordinates far from overflow (Domain::validate enforces it).

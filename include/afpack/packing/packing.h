@@ -131,6 +131,8 @@ struct Pack_stats {
   long discarded = 0;           ///< heuristics: polygons with no valid candidate
   long pairs_evaluated = 0;     ///< heuristics: source pairs whose loci were intersected
   long pairs_without_room = 0;  ///< heuristics: pairs not intersected, no room near both sources
+  long pairs_too_tight = 0;      ///< gravity after a discard: pairs not intersected, their clearance below the polygon's inradius
+  long pair_clearance_tests = 0;  ///< gravity: highest-clearance searches for those
   long pair_room_tests = 0;     ///< heuristics: room searches of pairs (their evaluations in room_evaluations)
   long deactivated = 0;         ///< heuristics: sources retired (no room near them)
   long sources_visited = 0;     ///< heuristics: sources whose pairs were evaluated

@@ -164,4 +164,11 @@ double lowest_room(const Clearance_field& g, double threshold, Vec2 lo, Vec2 hi,
                    double known_floor = -HUGE_VAL, const Room_near* near = nullptr,
                    const Room_near* near2 = nullptr);
 
+/// An upper bound of g over the points of the square around the box [lo, hi] within
+/// reach of `near` (and of `near2`, if given), at most the largest g there plus about
+/// 1.5 `resolution`; -inf where no point is within reach. g only falls as particles are
+/// added (and the reach only shrinks), so the bound stays one.
+double highest_clearance(const Clearance_field& g, Vec2 lo, Vec2 hi, double resolution, long* evaluations = nullptr,
+                         const Room_near* near = nullptr, const Room_near* near2 = nullptr);
+
 }  // namespace afpack

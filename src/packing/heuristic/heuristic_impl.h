@@ -141,7 +141,7 @@ class Heuristic_packer : Placement_engine<K> {
     std::vector<P> points;
     std::vector<Vec2> tmp;
     Incremental_spaces::Walk walk;
-    long evaluated = 0, without_room = 0, room_tests = 0, room_evaluations = 0;
+    long evaluated = 0, without_room = 0, room_tests = 0, room_evaluations = 0, too_tight = 0, clearance_tests = 0;
   };
   Pair_scratch m_main, m_second;  // the packer's thread's, the helper's
   void flush(Pair_scratch& S) {
@@ -149,7 +149,9 @@ class Heuristic_packer : Placement_engine<K> {
     m_out.stats.pairs_without_room += S.without_room;
     m_out.stats.pair_room_tests += S.room_tests;
     m_out.stats.room_evaluations += S.room_evaluations;
-    S.evaluated = S.without_room = S.room_tests = S.room_evaluations = 0;
+    m_out.stats.pairs_too_tight += S.too_tight;
+    m_out.stats.pair_clearance_tests += S.clearance_tests;
+    S.evaluated = S.without_room = S.room_tests = S.room_evaluations = S.too_tight = S.clearance_tests = 0;
   }
   /// The pair (el_a, el_b), once per polygon: gravity puts its touching points in the
   /// heap at once; density queues it (evaluate_jobs).
@@ -195,6 +197,8 @@ class Heuristic_packer : Placement_engine<K> {
     unsigned tested = 0;    // the m_stamp of the last test (0: none)
     bool dead = false;
     bool fruitful = true;   // its last evaluation had an unblocked candidate: no test due
+    unsigned cap_tested = 0;  // the m_stamp of its clearance test (pair_fits; 0: none)
+    double cap = HUGE_VAL;    // the highest clearance within reach of both, bounded above
   };
   Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
   // Gravity tests its pairs' room only while the packing stands still: after a discard
@@ -204,6 +208,13 @@ class Heuristic_packer : Placement_engine<K> {
   // test would be redone after every placement near it. A dead pair has no valid point
   // (a valid centroid is room for both sources), so the packing is the same.
   bool m_pair_tests = false;
+  // With the pair tests, a pair whose highest clearance within reach of both is below the
+  // polygon's own inradius (about its centroid) is skipped for it: a valid centroid has
+  // that much clearance. The bound is kept until a polygon is placed near either source
+  // (it stays one: clearance only falls). 10^4 pentagons: a third of the pairs met after
+  // the discards, whose inradii run 7.4-8.3 against the list's least.
+  bool pair_fits(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
+  double m_inradius_q = 0;  // the current polygon's, about its centroid, a little less
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
   bool pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
   /// The clearance field over every particle placed so far (before a room search).
@@ -449,6 +460,10 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
       return;
     }
     pr.fruitful = false;  // its points are validated later (settle): the next such walk tests it
+    if (!pair_fits(el_a, el_b, pr, m_main)) {
+      ++m_main.too_tight;
+      return;
+    }
   }
   m_found.clear();
   evaluate_pair(el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
@@ -569,6 +584,28 @@ bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_s
                        &S.room_evaluations, &m.cell, -HUGE_VAL, &na, &nb) == HUGE_VAL;
   if (m.dead) m.cell = {};
   return !m.dead;
+}
+
+template <class K>
+bool Heuristic_packer<K>::pair_fits(int el_a, int el_b, Pair_room& m, Pair_scratch& S) {
+  auto near_stamp = [&](int el) { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; };
+  if (!(m.cap_tested > near_stamp(el_a) && m.cap_tested > near_stamp(el_b))) {
+    m.cap_tested = m_stamp;
+    ++S.clearance_tests;
+    const double r = m_reach * (1 + 1e-9);  // the region of pair_has_room's test
+    const Room_near na = near_of(el_a, r), nb = near_of(el_b, r);
+    Vec2 lo_a, hi_a, lo_b, hi_b;
+    bounding_box(na.poly, lo_a, hi_a);
+    bounding_box(nb.poly, lo_b, hi_b);
+    const Vec2 lo{std::max(lo_a.x, lo_b.x) - r, std::max(lo_a.y, lo_b.y) - r},
+        hi{std::min(hi_a.x, hi_b.x) + r, std::min(hi_a.y, hi_b.y) + r};
+    m.cap = !(lo.x <= hi.x && lo.y <= hi.y)
+                ? -HUGE_VAL
+                : highest_clearance(*m_field, lo, hi, tol::pair_clearance_resolution * m_inradius_min,
+                                    &S.room_evaluations, &na, &nb);
+  }
+  // The margin, as the room tests' thresholds, far above the rounding of g.
+  return !(m_inradius_q * (1 - 1e-9) > m.cap);
 }
 
 template <class K>
@@ -1063,7 +1100,8 @@ Packing Heuristic_packer<K>::run() {
       m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
       // Its own inradius, less far more than a rounding repair's shrinking (< 4e-9).
-      m_tier = tier_for(inradius_about(q.cand.view()) * (1 - 1e-8));
+      m_inradius_q = inradius_about(q.cand.view()) * (1 - 1e-8);
+      m_tier = tier_for(m_inradius_q);
       const bool placed = place_one(q);
       m_pair_tests = !m_density && !placed;
       if (!placed) {
