@@ -772,7 +772,11 @@ void Heuristic_packer<K>::start_floors() {
 template <class K>
 void Heuristic_packer<K>::finish_floors(std::vector<std::pair<int, double>>& rekey) {
   const std::size_t n = m_batch.sid.size();
-  for (std::size_t i = 0; i < n; ++i) complete_slot(i);
+  // From the back: the helper takes the slots from the front, one at a time, so below the
+  // first slot it holds (waited for) every slot is done. In order, the packer's thread
+  // waited at the helper's slot while the slots after it were left to the helper too: at
+  // 10^5 it computed none of them and spent a tenth of its time waiting.
+  for (std::size_t i = n; i-- > 0;) complete_slot(i);
   if (m_helper_running) m_helper->wait();               // it reads nothing once this returns
   m_helper_running = false;
   for (std::size_t i = 0; i < n; ++i) {
