@@ -181,6 +181,16 @@ class Heuristic_packer : Placement_engine<K> {
   const Polygon_entry* m_job_q = nullptr;
   void run_jobs(Pair_scratch& S);
   void evaluate_jobs(const Polygon_entry& q);
+  // Gravity after a discard queues its pairs the same way (m_jobs_mode), with their room
+  // and clearance tests and the blocked test of their points: the packing stands still
+  // (the list's tail, where nearly every polygon is discarded: 23 065 of the 23 093 that
+  // follow a discard at 10^5), so each polygon walks every source and validates every
+  // candidate, and both cores can share that. The walk then runs without settling on the
+  // way (no early stop), and its points are validated after it, in the heap's order: the
+  // lowest valid point and its tie band's choice are the same, the points it adds all lie
+  // above that band or are blocked. The helper's job is the floors' batch or the pairs.
+  bool m_jobs_mode = false;  // this polygon's pairs are queued (density, or gravity after a discard)
+  std::atomic<bool> m_helper_on_jobs{false};
   // Density: a pair's room, the points within R_max of both sources whose clearance is at
   // least the smallest inradius to come (lowest_room with both as Room_near). A valid
   // polygon touching both has its centroid there, so a pair without any is dead for every
@@ -206,7 +216,8 @@ class Heuristic_packer : Placement_engine<K> {
   // dead pair's test, once, spares its loci and points for every later one). While
   // polygons are placed, a pair is met once per polygon within a height band, and its
   // test would be redone after every placement near it. A dead pair has no valid point
-  // (a valid centroid is room for both sources), so the packing is the same.
+  // (a valid centroid is room for both sources), so the packing is the same. The pairs
+  // are then queued and tested as density's are (m_jobs_mode).
   bool m_pair_tests = false;
   // With the pair tests, a pair whose highest clearance within reach of both is below the
   // polygon's own inradius (about its centroid) is skipped for it: a valid centroid has
@@ -448,22 +459,10 @@ void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
                       kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
   if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
   if (el_a <= -10 && el_b <= -10 && one_hole_piece(wall_of(el_a), wall_of(el_b))) return;
-  if (m_density) {
+  if (m_jobs_mode) {
     m_pair_room.insert(ka << 32 | kb);  // here: evaluate_pair only looks it up
     m_jobs.push_back({el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b)});
     return;
-  }
-  if (m_pair_tests) {
-    Pair_room& pr = *m_pair_room.insert(ka << 32 | kb).first;
-    if (!pair_has_room(el_a, el_b, pr, m_main)) {
-      ++m_main.without_room;
-      return;
-    }
-    pr.fruitful = false;  // its points are validated later (settle): the next such walk tests it
-    if (!pair_fits(el_a, el_b, pr, m_main)) {
-      ++m_main.too_tight;
-      return;
-    }
   }
   m_found.clear();
   evaluate_pair(el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
@@ -477,13 +476,17 @@ template <class K>
 void Heuristic_packer<K>::evaluate_pair(int el_a, int el_b, std::uint64_t key, double ka, double kb,
                                         const Polygon_entry& q, Pair_scratch& S, std::vector<Point_entry>& out) {
   Pair_room* pr = nullptr;
-  if (m_density) {
+  if (m_jobs_mode) {  // the tests evaluate() makes in gravity's own walk after a discard
     pr = m_pair_room.find(key);
     if (!pair_has_room(el_a, el_b, *pr, S)) {
       ++S.without_room;
       return;
     }
-    pr->fruitful = false;
+    pr->fruitful = false;  // gravity: its points are validated later (settle), the next such walk tests it
+    if (!m_density && !pair_fits(el_a, el_b, *pr, S)) {
+      ++S.too_tight;
+      return;
+    }
   }
   ++S.evaluated;
   const auto& la = locus(el_a, q.cand, S.loci);
@@ -504,14 +507,16 @@ void Heuristic_packer<K>::evaluate_pair(int el_a, int el_b, std::uint64_t key, d
     // A centroid on or behind a wall it touches is outside (a valid one is an inradius in).
     if (behind(el_a, c) || behind(el_b, c)) continue;
     double score = 0;
-    if (m_density) {
-      // Density scores every candidate before validating any: one blocked by a particle
-      // would be skipped by settle() anyway, and the test costs less than the score.
+    if (m_jobs_mode) {
+      // A candidate blocked by a particle would be skipped by settle() anyway: tested
+      // here, on either core (density: before its score, which costs more).
       instance(q.cand, c, S.tmp);
       const Poly_view v{S.tmp.data(), (int)S.tmp.size()};
       if (blocked(v, c, q.cand.radius, el_a, el_b)) continue;
-      pr->fruitful = true;
-      score = density_score(v, el_a, el_b, S.walk);
+      if (m_density) {
+        pr->fruitful = true;
+        score = density_score(v, el_a, el_b, S.walk);
+      }
     }
     out.push_back({score, h, across(c), 0, c, el_a, el_b});
   }
@@ -540,9 +545,11 @@ void Heuristic_packer<K>::evaluate_jobs(const Polygon_entry& q) {
   m_job_q = &q;
   m_job_next.store(0, std::memory_order_relaxed);
   const bool helped = m_helper && n >= 16;
+  m_helper_on_jobs.store(true, std::memory_order_relaxed);  // published by start()
   if (helped) m_helper->start();
   run_jobs(m_main);
   if (helped) m_helper->wait();
+  m_helper_on_jobs.store(false, std::memory_order_relaxed);
   for (std::size_t i = 0; i < n; ++i)
     for (Point_entry& e : m_job_points[i]) {
       e.seq = m_seq++;
@@ -814,11 +821,11 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   m_pairs_done.clear();
   m_heap = {};
   m_has_best = false;
+  m_jobs_mode = m_density || m_pair_tests;
   const double D = q.diameter;
   const auto& ps = m_out.particles;
   std::vector<std::pair<int, double>> rekey;  // (source, old key): re-queued after the walk
   long visits = 0;
-  if (m_pair_tests) update_field();  // before the pairs' room tests read it (and before the helper starts)
   if (m_eager) start_floors();
   for (auto it = tier().queue.begin(); it != tier().queue.end(); ++it) {
     // --time-limit inside a polygon too: with many wall chunks (a long thin domain) one
@@ -854,7 +861,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       key_of(sid) = HUGE_VAL;
       continue;
     }
-    if (!m_density) settle(it->first, q);  // every source from here on has a key >= this one
+    if (!m_jobs_mode) settle(it->first, q);  // every source from here on has a key >= this one
     if (m_has_best && key > m_best_h + m_tie) continue;
     ++m_out.stats.sources_visited;
 
@@ -901,12 +908,13 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
         if (s != ch.seg && m_seg_active[s]) evaluate(wall_elem(ch.seg), wall_elem(s), q);
     }
   }
-  if (m_density) {
+  if (m_jobs_mode) {
+    if (m_eager) finish_floors(rekey);  // gravity: the helper's batch first, then the pairs
     if (m_out.stats.time_limited) m_jobs.clear();
     else evaluate_jobs(q);
   }
   if (!m_out.stats.time_limited) settle(HUGE_VAL, q);
-  if (m_eager) finish_floors(rekey);
+  if (m_eager && !m_jobs_mode) finish_floors(rekey);
   flush(m_main);  // once per polygon, not per pair
   flush(m_second);
   for (const auto& [sid, old] : rekey) {
@@ -1071,6 +1079,10 @@ Packing Heuristic_packer<K>::run() {
     if (m_p.helper_thread && std::thread::hardware_concurrency() >= 2)
       m_helper = m_density ? std::make_unique<Helper_thread>([this] { run_jobs(m_second); })
                            : std::make_unique<Helper_thread>([this] {
+                               if (m_helper_on_jobs.load(std::memory_order_relaxed)) {
+                                 run_jobs(m_second);
+                                 return;
+                               }
                                for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
                                  if (claim(i)) compute_slot(i);
                              });
