@@ -174,7 +174,12 @@ void boundary_intersections(const std::vector<typename K::Point_2>& l1, const st
       decltype(inter(s1, s2)) r;
       {
         const Rounding_for<K> rounding;
-        if (!bool(do_int(s1, s2))) continue;
+        // The construction decides the intersection first itself (CGAL's
+        // do_intersect_with_info): a separate test only repeated it. Under Epeck the test
+        // stays: what it makes exact could change how a later point rounds.
+        if constexpr (std::is_same<K, CGAL::Epeck>::value) {
+          if (!bool(do_int(s1, s2))) continue;
+        }
         r = inter(s1, s2);
       }
       if (!r) continue;
