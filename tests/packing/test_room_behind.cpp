@@ -330,6 +330,28 @@ double distance_to(Vec2 q, Poly_view p) {
   }
   return inside ? 0 : best;
 }
+// The pairs of the tests below: every particle of the packing's first 60 % with each later
+// neighbour whose centre is within 2 R + both radii, with the box where a point within R
+// of both can lie; f(i, j, near i, near j, lo, hi).
+template <class F>
+void for_each_near_pair(const Floor_setting& fs, F&& f) {
+  const std::size_t sources = fs.ps.count() * 3 / 5;
+  auto near_of = [&fs](std::size_t i) {
+    Room_near n;
+    n.reach = fs.R, n.poly = fs.ps.poly(i), n.centre = fs.ps.center[i], n.radius = fs.ps.radius[i];
+    return n;
+  };
+  for (std::size_t i = 0; i < sources; i += 3)
+    for (std::size_t j = i + 1; j < sources; ++j) {
+      if (norm(fs.ps.center[i] - fs.ps.center[j]) > 2 * fs.R + fs.ps.radius[i] + fs.ps.radius[j]) continue;
+      const Room_near a = near_of(i), b = near_of(j);
+      Vec2 lo_a, hi_a, lo_b, hi_b;
+      box_around(a.poly, fs.R, lo_a, hi_a);
+      box_around(b.poly, fs.R, lo_b, hi_b);
+      const Vec2 lo{std::max(lo_a.x, lo_b.x), std::max(lo_a.y, lo_b.y)}, hi{std::min(hi_a.x, hi_b.x), std::min(hi_a.y, hi_b.y)};
+      if (lo.x <= hi.x && lo.y <= hi.y) f(i, j, a, b, lo, hi);
+    }
+}
 }  // namespace
 
 TEST(RoomSearch, LowestRoomNearASourceBoundsTheRoomWithinReach) {
@@ -384,43 +406,34 @@ TEST(RoomSearch, LowestRoomNearASourceBoundsTheRoomWithinReach) {
 TEST(RoomSearch, LowestRoomNearTwoSourcesBoundsTheRoomWithinReachOfBoth) {
   const Floor_setting fs;
   const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
-  const std::size_t m = ps.count() / 2, sources = ps.count() * 3 / 5;
+  const std::size_t m = ps.count() / 2;
   ASSERT_GT(m, 30u);
   Clearance_field f(loc, 2 * R);
   f.update(prefix(ps, m));
   const Vec2 down = s.params.gravity;
   long samples = 0, pairs = 0, dead = 0, dead_but_not_alone = 0;
-  auto near_of = [&fs](std::size_t i) {  // fs, not its bindings: C++17 lambdas cannot capture those
-    Room_near n;
-    n.reach = fs.R, n.poly = fs.ps.poly(i), n.centre = fs.ps.center[i], n.radius = fs.ps.radius[i];
-    return n;
-  };
-  for (std::size_t i = 0; i < sources; i += 3)
-    for (std::size_t j = i + 1; j < sources; ++j) {
-      if (norm(ps.center[i] - ps.center[j]) > 2 * R + ps.radius[i] + ps.radius[j]) continue;
-      const Room_near a = near_of(i), b = near_of(j);
-      Vec2 lo_a, hi_a, lo_b, hi_b;
-      box_around(a.poly, R, lo_a, hi_a);
-      box_around(b.poly, R, lo_b, hi_b);
-      const Vec2 lo{std::max(lo_a.x, lo_b.x), std::max(lo_a.y, lo_b.y)}, hi{std::min(hi_a.x, hi_b.x), std::min(hi_a.y, hi_b.y)};
-      if (!(lo.x <= hi.x && lo.y <= hi.y)) continue;
-      const double fa = lowest_room(f, threshold, lo_a, hi_a, down, resolution, nullptr, nullptr, -HUGE_VAL, &a);
-      const double fb = lowest_room(f, threshold, lo_b, hi_b, down, resolution, nullptr, nullptr, -HUGE_VAL, &b);
-      const double fab = lowest_room(f, threshold, lo, hi, down, resolution, nullptr, nullptr, -HUGE_VAL, &a, &b);
-      ++pairs;
-      if (fab == HUGE_VAL) {
-        ++dead;
-        if (fa < HUGE_VAL && fb < HUGE_VAL) ++dead_but_not_alone;
-      }
-      const double step = 0.25;
-      for (double x = lo.x; x <= hi.x; x += step)
-        for (double y = lo.y; y <= hi.y; y += step) {
-          const Vec2 q{x, y};
-          if (distance_to(q, a.poly) > R || distance_to(q, b.poly) > R || f.eval(q) < threshold) continue;
-          ++samples;
-          EXPECT_GE(-dot(q, down), fab) << "pair " << i << ", " << j << " at " << x << ", " << y;
-        }
+  // fs, not its bindings: C++17 lambdas cannot capture those.
+  for_each_near_pair(fs, [&](std::size_t i, std::size_t j, const Room_near& a, const Room_near& b, Vec2 lo, Vec2 hi) {
+    Vec2 lo_a, hi_a, lo_b, hi_b;
+    box_around(a.poly, fs.R, lo_a, hi_a);
+    box_around(b.poly, fs.R, lo_b, hi_b);
+    const double fa = lowest_room(f, fs.threshold, lo_a, hi_a, down, fs.resolution, nullptr, nullptr, -HUGE_VAL, &a);
+    const double fb = lowest_room(f, fs.threshold, lo_b, hi_b, down, fs.resolution, nullptr, nullptr, -HUGE_VAL, &b);
+    const double fab = lowest_room(f, fs.threshold, lo, hi, down, fs.resolution, nullptr, nullptr, -HUGE_VAL, &a, &b);
+    ++pairs;
+    if (fab == HUGE_VAL) {
+      ++dead;
+      if (fa < HUGE_VAL && fb < HUGE_VAL) ++dead_but_not_alone;
     }
+    const double step = 0.25;
+    for (double x = lo.x; x <= hi.x; x += step)
+      for (double y = lo.y; y <= hi.y; y += step) {
+        const Vec2 q{x, y};
+        if (distance_to(q, a.poly) > fs.R || distance_to(q, b.poly) > fs.R || f.eval(q) < fs.threshold) continue;
+        ++samples;
+        EXPECT_GE(-dot(q, down), fab) << "pair " << i << ", " << j << " at " << x << ", " << y;
+      }
+  });
   EXPECT_GT(samples, 1000);
   EXPECT_GT(dead, pairs / 10);
   EXPECT_GT(dead_but_not_alone, 0) << "some pair should be dead where both sources have room of their own";
@@ -436,44 +449,30 @@ TEST(RoomSearch, LowestRoomNearTwoSourcesBoundsTheRoomWithinReachOfBoth) {
 // resolutions and the samples' spacing (g is 1-Lipschitz). Same pairs and oracle as above.
 TEST(RoomSearch, HighestClearanceNearTwoSourcesBoundsEverySampleWithinReach) {
   const Floor_setting fs;
-  const auto& [s, pk, ps, R, threshold, resolution, loc] = fs;
-  const std::size_t m = ps.count() / 2, sources = ps.count() * 3 / 5;
-  Clearance_field f(loc, 2 * R);
-  f.update(prefix(ps, m));
-  const double res = 0.005 * threshold, step = 0.25;
+  const std::size_t m = fs.ps.count() / 2;
+  Clearance_field f(fs.loc, 2 * fs.R);
+  f.update(prefix(fs.ps, m));
+  const double res = 0.005 * fs.threshold, step = 0.25;
   long samples = 0, pairs = 0, sampled = 0, tight = 0, below = 0;
-  auto near_of = [&fs](std::size_t i) {
-    Room_near n;
-    n.reach = fs.R, n.poly = fs.ps.poly(i), n.centre = fs.ps.center[i], n.radius = fs.ps.radius[i];
-    return n;
-  };
-  for (std::size_t i = 0; i < sources; i += 3)
-    for (std::size_t j = i + 1; j < sources; ++j) {
-      if (norm(ps.center[i] - ps.center[j]) > 2 * R + ps.radius[i] + ps.radius[j]) continue;
-      const Room_near a = near_of(i), b = near_of(j);
-      Vec2 lo_a, hi_a, lo_b, hi_b;
-      box_around(a.poly, R, lo_a, hi_a);
-      box_around(b.poly, R, lo_b, hi_b);
-      const Vec2 lo{std::max(lo_a.x, lo_b.x), std::max(lo_a.y, lo_b.y)}, hi{std::min(hi_a.x, hi_b.x), std::min(hi_a.y, hi_b.y)};
-      if (!(lo.x <= hi.x && lo.y <= hi.y)) continue;
-      const double u = highest_clearance(f, lo, hi, res, nullptr, &a, &b);
-      ++pairs;
-      double best = -HUGE_VAL;
-      for (double x = lo.x; x <= hi.x; x += step)
-        for (double y = lo.y; y <= hi.y; y += step) {
-          const Vec2 q{x, y};
-          if (distance_to(q, a.poly) > R || distance_to(q, b.poly) > R) continue;
-          const double g = f.eval(q);
-          ++samples;
-          best = std::max(best, g);
-          EXPECT_LE(g, u + 1e-9 * R) << "pair " << i << ", " << j << " at " << x << ", " << y;
-        }
-      if (best > -HUGE_VAL) {
-        ++sampled;
-        tight += u <= best + 1.5 * res + step;
+  for_each_near_pair(fs, [&](std::size_t i, std::size_t j, const Room_near& a, const Room_near& b, Vec2 lo, Vec2 hi) {
+    const double u = highest_clearance(f, lo, hi, res, nullptr, &a, &b);
+    ++pairs;
+    double best = -HUGE_VAL;
+    for (double x = lo.x; x <= hi.x; x += step)
+      for (double y = lo.y; y <= hi.y; y += step) {
+        const Vec2 q{x, y};
+        if (distance_to(q, a.poly) > fs.R || distance_to(q, b.poly) > fs.R) continue;
+        const double g = f.eval(q);
+        ++samples;
+        best = std::max(best, g);
+        EXPECT_LE(g, u + 1e-9 * fs.R) << "pair " << i << ", " << j << " at " << x << ", " << y;
       }
-      below += u < threshold;
+    if (best > -HUGE_VAL) {
+      ++sampled;
+      tight += u <= best + 1.5 * res + step;
     }
+    below += u < fs.threshold;
+  });
   EXPECT_GT(samples, 1000);
   EXPECT_GT(below, pairs / 10);  // pairs where no polygon of the list's least inradius fits
   EXPECT_GT(sampled, pairs / 2);

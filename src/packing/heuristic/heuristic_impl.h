@@ -228,6 +228,14 @@ class Heuristic_packer : Placement_engine<K> {
   double m_inradius_q = 0;  // the current polygon's, about its centroid, a little less
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
   bool pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
+  // Where a polygon touching both sources has its centroid: within the largest
+  // circumradius to come of each (a, b), in the box [lo, hi] (empty: none).
+  struct Pair_region {
+    Room_near a, b;
+    Vec2 lo, hi;
+    bool empty() const { return !(lo.x <= hi.x && lo.y <= hi.y); }
+  };
+  Pair_region pair_region(int el_a, int el_b) const;
   /// The clearance field over every particle placed so far (before a room search).
   /// Nothing is written when nothing was placed since: the helper thread may be reading
   /// the field (a lazy floor in the walk while the helper computes the batch's).
@@ -569,6 +577,18 @@ Room_near Heuristic_packer<K>::near_of(int el, double r) const {
 }
 
 template <class K>
+typename Heuristic_packer<K>::Pair_region Heuristic_packer<K>::pair_region(int el_a, int el_b) const {
+  const double r = m_reach * (1 + 1e-9);
+  Pair_region g{near_of(el_a, r), near_of(el_b, r), {}, {}};
+  Vec2 lo_a, hi_a, lo_b, hi_b;
+  bounding_box(g.a.poly, lo_a, hi_a);
+  bounding_box(g.b.poly, lo_b, hi_b);
+  g.lo = {std::max(lo_a.x, lo_b.x) - r, std::max(lo_a.y, lo_b.y) - r};
+  g.hi = {std::min(hi_a.x, hi_b.x) + r, std::min(hi_a.y, hi_b.y) + r};
+  return g;
+}
+
+template <class K>
 bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S) {
   const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);  // as room_floor's
   if (m.dead && threshold >= m.threshold) return false;
@@ -578,17 +598,11 @@ bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_s
   m.tested = m_stamp;
   m.threshold = threshold;
   if (m.cell.holds(*m_field, threshold)) return true;
-  const double r = m_reach * (1 + 1e-9);
-  const Room_near na = near_of(el_a, r), nb = near_of(el_b, r);
-  Vec2 lo_a, hi_a, lo_b, hi_b;
-  bounding_box(na.poly, lo_a, hi_a);
-  bounding_box(nb.poly, lo_b, hi_b);
-  const Vec2 lo{std::max(lo_a.x, lo_b.x) - r, std::max(lo_a.y, lo_b.y) - r},
-      hi{std::min(hi_a.x, hi_b.x) + r, std::min(hi_a.y, hi_b.y) + r};
+  const Pair_region g = pair_region(el_a, el_b);
   ++S.room_tests;
-  m.dead = !(lo.x <= hi.x && lo.y <= hi.y) ||
-           lowest_room(*m_field, threshold, lo, hi, m_p.gravity, tol::room_floor_resolution * m_inradius_min,
-                       &S.room_evaluations, &m.cell, -HUGE_VAL, &na, &nb) == HUGE_VAL;
+  m.dead = g.empty() || lowest_room(*m_field, threshold, g.lo, g.hi, m_p.gravity,
+                                    tol::room_floor_resolution * m_inradius_min, &S.room_evaluations, &m.cell,
+                                    -HUGE_VAL, &g.a, &g.b) == HUGE_VAL;
   if (m.dead) m.cell = {};
   return !m.dead;
 }
@@ -599,17 +613,10 @@ bool Heuristic_packer<K>::pair_fits(int el_a, int el_b, Pair_room& m, Pair_scrat
   if (!(m.cap_tested > near_stamp(el_a) && m.cap_tested > near_stamp(el_b))) {
     m.cap_tested = m_stamp;
     ++S.clearance_tests;
-    const double r = m_reach * (1 + 1e-9);  // the region of pair_has_room's test
-    const Room_near na = near_of(el_a, r), nb = near_of(el_b, r);
-    Vec2 lo_a, hi_a, lo_b, hi_b;
-    bounding_box(na.poly, lo_a, hi_a);
-    bounding_box(nb.poly, lo_b, hi_b);
-    const Vec2 lo{std::max(lo_a.x, lo_b.x) - r, std::max(lo_a.y, lo_b.y) - r},
-        hi{std::min(hi_a.x, hi_b.x) + r, std::min(hi_a.y, hi_b.y) + r};
-    m.cap = !(lo.x <= hi.x && lo.y <= hi.y)
-                ? -HUGE_VAL
-                : highest_clearance(*m_field, lo, hi, tol::pair_clearance_resolution * m_inradius_min,
-                                    &S.room_evaluations, &na, &nb);
+    const Pair_region g = pair_region(el_a, el_b);
+    m.cap = g.empty() ? -HUGE_VAL
+                      : highest_clearance(*m_field, g.lo, g.hi, tol::pair_clearance_resolution * m_inradius_min,
+                                          &S.room_evaluations, &g.a, &g.b);
   }
   // The margin, as the room tests' thresholds, far above the rounding of g.
   return !(m_inradius_q * (1 - 1e-9) > m.cap);
