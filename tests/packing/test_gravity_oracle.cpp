@@ -96,19 +96,25 @@ void check_against_oracle(const Scene& s, const Packing& pk) {
 const char* kMethods[] = {"gravity", "density"};
 
 TEST(Heuristics, NoValidPositionBeatsTheChosenOneInABox) {
+  long too_tight = 0;
   for (const char* method : kMethods)
     for (int seed : {1, 2}) {
       const Scene s = scene(kBox, seed, std::string(R"(, "method": ")") + method + "\"");
       const Packing pk = pack(s.domain, s.params);
       ASSERT_GT(pk.particles.count(), 12u) << method;
       EXPECT_GT(pk.stats.discarded, 0) << "the list (area = the box's) should not all fit";
-      // Density skips the pairs without room near both sources: the oracle covers that.
+      // Density skips the pairs without room near both sources, gravity after a discard
+      // also those too tight for the polygon (queued for both cores there): the oracle
+      // covers that.
       if (std::string(method) == "density") {
         EXPECT_GT(pk.stats.pairs_without_room, 0);
+      } else {
+        too_tight += pk.stats.pairs_too_tight;
       }
       check_against_oracle(s, pk);
       EXPECT_TRUE(certified(s, pk)) << method;
     }
+  EXPECT_GT(too_tight, 0) << "gravity's seeds should skip pairs too tight for a polygon after a discard";
 }
 
 TEST(Heuristics, NoValidPositionBeatsTheChosenOneInAHoledConcaveDomainWithSlantedGravity) {
