@@ -227,6 +227,7 @@ class Heuristic_packer : Placement_engine<K> {
   bool pair_fits(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
   double m_inradius_q = 0;  // the current polygon's, about its centroid, a little less
   std::vector<unsigned> m_near_stamp_p, m_near_stamp_s;  // per particle, wall segment: the last polygon placed near it
+  unsigned near_stamp(int el) const { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; }
   bool pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S);
   // Where a polygon touching both sources has its centroid: within the largest
   // circumradius to come of each (a, b), in the box [lo, hi] (empty: none).
@@ -593,7 +594,6 @@ bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_s
   const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);  // as room_floor's
   if (m.dead && threshold >= m.threshold) return false;
   if (m.fruitful) return true;
-  auto near_stamp = [&](int el) { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; };
   if (m.tested > near_stamp(el_a) && m.tested > near_stamp(el_b) && m.threshold == threshold) return true;
   m.tested = m_stamp;
   m.threshold = threshold;
@@ -609,7 +609,6 @@ bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_s
 
 template <class K>
 bool Heuristic_packer<K>::pair_fits(int el_a, int el_b, Pair_room& m, Pair_scratch& S) {
-  auto near_stamp = [&](int el) { return el >= 0 ? m_near_stamp_p[el] : m_near_stamp_s[wall_of(el)]; };
   if (!(m.cap_tested > near_stamp(el_a) && m.cap_tested > near_stamp(el_b))) {
     m.cap_tested = m_stamp;
     ++S.clearance_tests;
@@ -638,7 +637,8 @@ void Heuristic_packer<K>::settle(double bound, Polygon_entry& q) {
     ++m_out.stats.attempts;
     Vec2 c = e.c;
     instance(q.cand, c, m_tmp);
-    if (blocked({m_tmp.data(), (int)m_tmp.size()}, c, q.cand.radius, e.a, e.b)) continue;
+    // Queued pairs' points were tested in evaluate_pair, on the packing as it still is.
+    if (!m_jobs_mode && blocked({m_tmp.data(), (int)m_tmp.size()}, c, q.cand.radius, e.a, e.b)) continue;
     const bool ok = certify(q.cand, c, e.a, e.b) && m_over.empty() && lid_ok(q.cand, c);
     if (ok) {
       if (!m_has_best) m_best_h = height(c);  // the band is measured from the lowest valid point
@@ -1084,15 +1084,11 @@ Packing Heuristic_packer<K>::run() {
     }
     // The idle core: gravity's room floors, density's pairs.
     if (m_p.helper_thread && std::thread::hardware_concurrency() >= 2)
-      m_helper = m_density ? std::make_unique<Helper_thread>([this] { run_jobs(m_second); })
-                           : std::make_unique<Helper_thread>([this] {
-                               if (m_helper_on_jobs.load(std::memory_order_relaxed)) {
-                                 run_jobs(m_second);
-                                 return;
-                               }
-                               for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
-                                 if (claim(i)) compute_slot(i);
-                             });
+      m_helper = std::make_unique<Helper_thread>([this] {
+        if (m_helper_on_jobs.load(std::memory_order_relaxed)) return run_jobs(m_second);
+        for (std::size_t i = 0; i < m_batch.sid.size(); ++i)
+          if (claim(i)) compute_slot(i);
+      });
     for (std::size_t i = inr_suffix.size(); i-- > 1;) {
       inr_suffix[i - 1] = std::min(inr_suffix[i - 1], inr_suffix[i]);
       area_suffix[i - 1] = std::min(area_suffix[i - 1], area_suffix[i]);
