@@ -48,13 +48,17 @@ inline int wrap_index(int i, int n) { return i < n ? i : i - n; }
 /// The gap between the polygon v and the segment ab when they do not cross: the nearest
 /// points pair a vertex of one with an edge of the other (a fine curved ring touches a
 /// particle's edge with its vertex).
+/// The squared distances are compared and one root taken: the root is correctly rounded,
+/// hence monotone, so this is the least of the distances bit for bit (a fit to a fine
+/// curved ring asks for it at every step).
 inline double polygon_segment_gap(Poly_view v, Vec2 a, Vec2 b) {
-  double g = HUGE_VAL;
+  double g2 = HUGE_VAL;
   for (int i = 0; i < v.n; ++i) {
     const Vec2 p = v[i], q = v[next_index(i, v.n)];
-    g = std::min({g, segment_distance(p, a, b), segment_distance(a, p, q), segment_distance(b, p, q)});
+    g2 = std::min({g2, norm2(p - nearest_on_segment(p, a, b)), norm2(a - nearest_on_segment(a, p, q)),
+                   norm2(b - nearest_on_segment(b, p, q))});
   }
-  return g;
+  return std::sqrt(g2);
 }
 
 }  // namespace afpack

@@ -68,7 +68,7 @@ template <class K>
 const std::vector<typename K::Point_2>* cached_locus(const Placement_scratch<K>& scratch, Poly_view element,
                                                     Poly_view shape) {
   for (const auto& c : scratch.cache)
-    if (same_points(c.element, element) && same_points(c.shape, shape)) return &c.locus;
+    if (same_points(c.shape, shape) && same_points(c.element, element)) return &c.locus;
   return nullptr;
 }
 
