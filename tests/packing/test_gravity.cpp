@@ -153,6 +153,37 @@ TEST(Density, HelperThreadChangesNoPacking) {
   }
 }
 
+// The partner lists (Pack_params::partner_lists) meet the pairs a grid query per visit
+// would, in its order: the same packing, each polygon linked to the same two sources in
+// the same order (a pair found from its other source first swaps them), and the same
+// pairs intersected; only dead pairs are no longer met.
+TEST(Density, PartnerListsChangeNoPacking) {
+  const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 120},
+      "particles": {"shapes": [{"type": "regular", "vertices": 6, "jitter": 5}], "size": {"fixed": 1.6}},
+      "max_particles": 160)j";
+  const std::string sizes = R"j("domain": {"type": "rectangle", "width": 30, "height": 24}, "particles": {"shapes":
+      [{"type": "regular", "vertices": 5, "jitter": 5}, {"type": "random_convex", "min_vertices": 4, "max_vertices": 8}],
+      "size": {"distribution": "uniform", "min": 0.8, "max": 2.4}}, "max_particles": 200)j";
+  const std::vector<std::string> scenes = {
+      "{" + kBox + ", " + kShapes + R"(, "method": "density", "seed": 2})",
+      "{" + kHoledL + ", " + kShapes + R"(, "method": "density", "gravity": [0.3, -0.954], "seed": 3})",
+      "{" + circle + R"(, "method": "density", "seed": 4})",
+      "{" + sizes + R"(, "method": "density", "seed": 7})",
+      "{" + kBox + ", " + kTwoLayers + R"(, "method": "density", "seed": 5})"};
+  for (const std::string& text : scenes) {
+    Scene s = parse_scene(text, "t", "");
+    s.params.partner_lists = false;
+    const Packing a = pack(s.domain, s.params);
+    s.params.partner_lists = true;
+    const Packing b = pack(s.domain, s.params);
+    ASSERT_GT(a.particles.count(), 10u) << text;
+    EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles)) << text;
+    EXPECT_EQ(a.sources, b.sources) << text;
+    EXPECT_EQ(a.stats.pairs_evaluated, b.stats.pairs_evaluated) << text;
+    EXPECT_LT(b.stats.pairs_without_room, a.stats.pairs_without_room) << text;
+  }
+}
+
 TEST(Density, DeterministicCertifiedAndTheKernelsAgree) {
   for (const std::string& dom : {kBox, kHoledL}) {
     const Scene s = scene(dom, 6, R"(, "method": "density")");

@@ -74,6 +74,12 @@ class Particle_grid {
       }
   }
   bool dense() const { return m_dense; }
+  /// Whether query(c, r, ...) visits the cell of point p.
+  bool reports(Vec2 p, Vec2 c, double r) const {
+    const std::int64_t x = ix(p.x), y = iy(p.y);
+    return x >= ix(c.x - r) && x <= ix(c.x + r) && y >= iy(c.y - r) && y <= iy(c.y + r);
+  }
+  double cell_size() const { return m_h; }
   /// Dense grids: the cells query(c, r, ...) visits, in its order (f(cell index)); within
   /// a cell query() reports the particles newest first.
   template <class F>

@@ -35,6 +35,10 @@ struct Pack_params {
   /// source pairs, with the same packing (false: all on the packer's thread; the tests'
   /// oracle for that claim).
   bool helper_thread = true;
+  /// Density: each source keeps the partners a visit pairs it with, without the pairs
+  /// already dead, instead of a grid query per visit, with the same pairs in the same
+  /// order (false: the grid query; the tests' oracle for that claim).
+  bool partner_lists = true;
   /// "closed" (Alg. 6), "open" (Alg. 7), or Torres's "gravity" or "density" heuristic.
   std::string method = "closed";
   std::uint64_t seed = 1;

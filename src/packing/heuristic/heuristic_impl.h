@@ -211,6 +211,9 @@ class Heuristic_packer : Placement_engine<K> {
     double cap = HUGE_VAL;    // the highest clearance within reach of both, bounded above
   };
   Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
+  // The clearance a room test asks for: a little below the smallest inradius to come (of
+  // the tier), so that the rounding of the clearance never prunes a valid centroid.
+  double room_threshold() { return m_inradius_min * tier().factor * (1 - 1e-9); }
   // Gravity tests its pairs' room only while the packing stands still: after a discard
   // (a full container's tail of the list, where each polygon meets the same pairs and a
   // dead pair's test, once, spares its loci and points for every later one). While
@@ -405,6 +408,25 @@ class Heuristic_packer : Placement_engine<K> {
   // The active particles only, in the engine grid's cells and order: a source's partner
   // search skips the retired ones (most of a density cluster's inside) without a visit.
   Particle_grid m_active;
+  // Density on a dense grid: per particle source, its partners as m_active's query
+  // reports them (row-major cells, newest first), for any polygon still to come (within
+  // 2 m_reach), without the pairs dead then (dead stays dead). A visit takes those in
+  // the cells of its own query, which are among the list's: the same pairs in the same
+  // order, without the grid's cells and the dead pairs (92 % of the pairs met at 3 000
+  // pentagons). Rebuilt after a particle is placed near (any that could enter its cells
+  // or be a partner), or when the visit's query reaches beyond the list's.
+  struct Partner_list {
+    std::vector<int> ids;
+    double r = -1;  // the query radius it was built with (-1: to rebuild)
+  };
+  std::vector<Partner_list> m_partners, m_chunk_partners;  // per particle, per wall chunk
+  bool m_lists = false;  // density, partner_lists, a dense grid
+  double m_reach0 = 0;  // the largest circumradius of the whole list
+  double m_chunk_half = 0;  // the longest wall chunk's half length
+  /// Source sid's list (a particle, or wall chunk -1 - sid: centre, half length) for a
+  /// query of radius r about c.
+  const std::vector<int>& live_partners(int sid, Vec2 c, double half, double r);
+  void stale_partners_near(int id);
   std::vector<Tier> m_tiers;
   int m_tier = 0;  // the current polygon's
   bool m_tiered = false;  // the list's inradii span tier_span or more (gravity)
@@ -591,7 +613,7 @@ typename Heuristic_packer<K>::Pair_region Heuristic_packer<K>::pair_region(int e
 
 template <class K>
 bool Heuristic_packer<K>::pair_has_room(int el_a, int el_b, Pair_room& m, Pair_scratch& S) {
-  const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);  // as room_floor's
+  const double threshold = room_threshold();
   if (m.dead && threshold >= m.threshold) return false;
   if (m.fruitful) return true;
   if (m.tested > near_stamp(el_a) && m.tested > near_stamp(el_b) && m.threshold == threshold) return true;
@@ -688,6 +710,40 @@ int Heuristic_packer<K>::tier_for(double inr) {
 }
 
 template <class K>
+const std::vector<int>& Heuristic_packer<K>::live_partners(int sid, Vec2 c, double half, double r) {
+  Partner_list& L = sid >= 0 ? m_partners[sid] : m_chunk_partners[-1 - sid];
+  if (L.r >= r) return L.ids;
+  const auto& ps = m_out.particles;
+  const int el = sid >= 0 ? sid : wall_elem(m_chunks[-1 - sid].seg);  // as evaluate() pairs it
+  // partner()'s distance test with the largest diameter to come: a superset of its pairs.
+  const double rq = half + 2 * m_reach, threshold = room_threshold();
+  L.ids.clear();
+  L.r = std::max(r, rq + m_rmax);
+  m_active.query(c, L.r, [&](int j) {
+    if (j == sid || !m_pactive[j] || norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
+    const std::uint64_t a = static_cast<std::uint32_t>(std::min(el, j)), b = static_cast<std::uint32_t>(std::max(el, j));
+    const Pair_room* m = m_pair_room.find(a << 32 | b);
+    if (!(m && m->dead && threshold >= m->threshold)) L.ids.push_back(j);  // as pair_has_room's first test
+  });
+  return L.ids;
+}
+
+template <class K>
+void Heuristic_packer<K>::stale_partners_near(int id) {
+  // A source's list covers its centre's cells to within L.r <= its radius + 2 m_reach0 +
+  // m_rmax, and its partners lie within its radius + 2 m_reach0 + theirs: a new particle
+  // farther than that (per axis, a cell more) changes neither.
+  const auto& ps = m_out.particles;
+  const double r = (ps.radius[id] + 2 * m_rmax + 2 * m_reach0 + 2 * m_active.cell_size()) * (1 + 1e-6);
+  m_active.query(ps.center[id], r, [&](int j) { m_partners[j].r = -1; });
+  // A chunk's the same about its middle, a half length for its radius: the segments within
+  // that (per axis) times sqrt 2, all their chunks.
+  near_segments(ps.center[id], 1.5 * (r + m_chunk_half), m_near);
+  for (int s : m_near)
+    for (int k = m_seg_chunk[s]; k < m_seg_chunk[s + 1]; ++k) m_chunk_partners[k].r = -1;
+}
+
+template <class K>
 void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
   const auto& ps = m_out.particles;
   const double reach = r + 2 * m_reach;
@@ -731,9 +787,9 @@ double Heuristic_packer<K>::room_floor(int sid, Floor_counts& n) {
   }
   Vec2 lo, hi;
   bounding_box(near.poly, lo, hi);
-  // The threshold a little below the smallest inradius, so that the rounding of g
-  // never prunes a valid centroid; the floor a tie band lower for the same reason.
-  const double threshold = m_inradius_min * tier().factor * (1 - 1e-9);
+  // The floor a tie band lower than found, so that the rounding of g never prunes a
+  // valid centroid.
+  const double threshold = room_threshold();
   Room_memo& memo = tier().memo(sid);
   const bool same_search = memo.threshold == threshold && memo.reach == m_reach;
   if (same_search && memo.cell.holds(*m_field, threshold)) {
@@ -891,6 +947,10 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
           if (const int* head = m_visited_cells.find(static_cast<std::uint64_t>(k)))
             for (int n = *head; n > 0; n = m_vnodes[n - 1].second) partner(m_vnodes[n - 1].first);
         });
+      } else if (m_lists) {
+        const double r = rq + m_rmax;
+        for (int j : live_partners(sid, c, ps.radius[sid], r))
+          if (m_active.reports(ps.center[j], c, r)) partner(j);
       } else {
         m_active.query(c, rq + m_rmax, [&](int j) {
           if (m_density || m_visited[j] == m_stamp) partner(j);
@@ -905,11 +965,18 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
       const Chunk& ch = m_chunks[-1 - sid];
       const Vec2 mid = 0.5 * (ch.a + ch.b);
       const double half = 0.5 * norm(ch.b - ch.a), rq = half + D;
-      m_active.query(mid, rq + m_rmax, [&](int j) {
+      auto partner = [&](int j) {
         if (!m_pactive[j]) return;
         if (norm(ps.center[j] - mid) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(wall_elem(ch.seg), j, q);
-      });
+      };
+      const double r = rq + m_rmax;
+      if (m_lists) {
+        for (int j : live_partners(sid, mid, half, r))
+          if (m_active.reports(ps.center[j], mid, r)) partner(j);
+      } else {
+        m_active.query(mid, r, partner);
+      }
       near_segments(mid, rq, m_near);
       for (int s : m_near)
         if (s != ch.seg && m_seg_active[s]) evaluate(wall_elem(ch.seg), wall_elem(s), q);
@@ -966,6 +1033,10 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
   for (const Vec2& v : m_tmp) lowest = std::min(lowest, height(v));
   m_pactive.push_back(1);
   m_active.insert(id, ps.center[id]);
+  if (m_lists) {
+    m_partners.emplace_back();
+    stale_partners_near(id);
+  }
   if (m_density) {
     m_space_next.push_back(0);
     m_space_amin.push_back(-1);
@@ -1033,6 +1104,9 @@ Packing Heuristic_packer<K>::run() {
   }
   m_seg_chunk.push_back(static_cast<int>(m_chunks.size()));
   for (std::size_t k = 0; k < m_chunks.size(); ++k) add_source(-1 - static_cast<int>(k));
+  for (const Chunk& ch : m_chunks) m_chunk_half = std::max(m_chunk_half, 0.5 * norm(ch.b - ch.a));
+  m_chunk_partners.assign(m_chunks.size(), {});
+  m_lists = m_density && m_p.partner_lists && m_active.dense();
   m_field = std::make_unique<Clearance_field>(*m_loc, 2 * rmax);
   if (m_density) {  // the rings in Domain::segments() order
     m_spaces = Incremental_spaces(0.5 * (lo + hi), norm(hi - lo));
@@ -1118,6 +1192,7 @@ Packing Heuristic_packer<K>::run() {
       m_inradius_min = std::nextafter(inr_suffix[next], 0.0f);
       m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
+      if (next == 0) m_reach0 = m_reach;
       // Its own inradius, less far more than a rounding repair's shrinking (< 4e-9).
       m_inradius_q = inradius_about(q.cand.view()) * (1 - 1e-8);
       m_tier = tier_for(m_inradius_q);
