@@ -10,13 +10,15 @@ namespace {
 
 int floor_edge(double s, int n) { return std::min(n - 1, std::max(0, static_cast<int>(s))); }
 
-// The nearest point of edge i of walk a to point p: (parameter, point).
+// The nearest point of edge i of walk a to point p: (parameter, point). Indices wrap
+// without an integer division (next_index, wrap_index): the scans of touch() call it for
+// every vertex and edge pair.
 std::pair<double, Vec2> nearest_on_edge(const std::vector<Vec2>& a, int i, Vec2 p) {
   const int n = static_cast<int>(a.size());
-  const Vec2 u = a[i], w = a[(i + 1) % n], d = w - u;
+  const Vec2 u = a[i], w = a[next_index(i, n)], d = w - u;
   const double l2 = norm2(d);
   double t = l2 > 0 ? std::clamp(dot(p - u, d) / l2, 0.0, 1.0) : 0.0;
-  if (t >= 1) return {static_cast<double>((i + 1) % n), w};
+  if (t >= 1) return {static_cast<double>(next_index(i, n)), w};
   return {i + t, u + t * d};
 }
 
@@ -76,14 +78,15 @@ Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, const Walk&
   // so the scans below skip it and return what the full scans would, ties included.
   auto mean = [](const std::vector<Vec2>& v, int i0, int i1) {
     Vec2 m{0, 0};
-    for (int i = i0; i <= i1; ++i) m = m + v[i % v.size()];
+    for (int i = i0; i <= i1; ++i) m = m + v[wrap_index(i, static_cast<int>(v.size()))];
     return (1.0 / (i1 - i0 + 1)) * m;
   };
   auto nearest_to = [](const std::vector<Vec2>& v, int i0, int i1, Vec2 p) {
+    const int n = static_cast<int>(v.size());
     int best = i0;
     for (int i = i0; i <= i1; ++i)
-      if (norm2(v[i % v.size()] - p) < norm2(v[best % v.size()] - p)) best = i;
-    return best % static_cast<int>(v.size());
+      if (norm2(v[wrap_index(i, n)] - p) < norm2(v[wrap_index(best, n)] - p)) best = i;
+    return wrap_index(best, n);
   };
   // Polygons of few vertices: the plain scans are cheaper than the bound.
   const bool prune = (e1 - e0) * nw > 64;
@@ -101,7 +104,7 @@ Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, const Walk&
   auto reaches = [g](const std::vector<Vec2>& v, int i0, int i1, std::vector<double>& r) {
     r.resize(v.size());
     for (int i = i0; i < i1; ++i) {
-      const double x = g + 0.5 * norm(v[(i + 1) % v.size()] - v[i]);
+      const double x = g + 0.5 * norm(v[next_index(i, static_cast<int>(v.size()))] - v[i]);
       r[i] = x * x * (1 + 1e-12);
     }
   };
@@ -110,7 +113,7 @@ Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, const Walk&
     reaches(w, 0, nw, reach_w);
   }
   auto far = [](const std::vector<Vec2>& v, const std::vector<double>& r, int i, Vec2 p) {
-    return norm2(p - 0.5 * (v[i] + v[(i + 1) % v.size()])) > r[i];
+    return norm2(p - 0.5 * (v[i] + v[next_index(i, static_cast<int>(v.size()))])) > r[i];
   };
   Touch best;
   double d2 = HUGE_VAL;
@@ -125,7 +128,7 @@ Incremental_spaces::Touch Incremental_spaces::touch(int e, int edge, const Walk&
       if (d < d2) d2 = d, best = {s, static_cast<double>(j), p, w[j]};
     }
   for (int i = e0; i <= v1; ++i) {
-    const int vi = i % na;
+    const int vi = wrap_index(i, na);
     for (int j = 0; j < nw; ++j) {
       if (prune && far(w, reach_w, j, a[vi])) continue;
       const auto [s, p] = nearest_on_edge(w, j, a[vi]);

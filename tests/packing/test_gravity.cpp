@@ -125,26 +125,42 @@ TEST(Density, FirstPolygonGoesIntoACornerOfTheBox) {
   }
 }
 
-// Density's source pairs are evaluated by both threads (Pack_params::helper_thread) or
-// by the packer's alone; their points go to the heap in the walk's order either way, so
-// the packings are the same bit for bit: a box, a holed concave L with slanted gravity,
-// 160 smaller polygons in a circle of 120 walls (hundreds of pairs per polygon), two
-// layers.
-TEST(Density, HelperThreadChangesNoPacking) {
+namespace {
+
+// The density scenes of the tests that switch a mechanism off (the oracle) and on: a box,
+// a holed concave L with slanted gravity, 160 smaller polygons in a circle of 120 walls
+// (hundreds of pairs per polygon), random convex polygons of sizes 0.8-2.4, two layers.
+std::vector<std::string> density_scenes() {
   const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 120},
       "particles": {"shapes": [{"type": "regular", "vertices": 6, "jitter": 5}], "size": {"fixed": 1.6}},
       "max_particles": 160)j";
-  const std::vector<std::string> scenes = {
-      "{" + kBox + ", " + kShapes + R"(, "method": "density", "seed": 2})",
-      "{" + kHoledL + ", " + kShapes + R"(, "method": "density", "gravity": [0.3, -0.954], "seed": 3})",
-      "{" + circle + R"(, "method": "density", "seed": 4})",
-      "{" + kBox + ", " + kTwoLayers + R"(, "method": "density", "seed": 5})"};
-  for (const std::string& text : scenes) {
-    Scene s = parse_scene(text, "t", "");
-    s.params.helper_thread = false;
-    const Packing a = pack(s.domain, s.params);
-    s.params.helper_thread = true;
-    const Packing b = pack(s.domain, s.params);
+  const std::string sizes = R"j("domain": {"type": "rectangle", "width": 30, "height": 24}, "particles": {"shapes":
+      [{"type": "regular", "vertices": 5, "jitter": 5}, {"type": "random_convex", "min_vertices": 4, "max_vertices": 8}],
+      "size": {"distribution": "uniform", "min": 0.8, "max": 2.4}}, "max_particles": 200)j";
+  return {"{" + kBox + ", " + kShapes + R"(, "method": "density", "seed": 2})",
+          "{" + kHoledL + ", " + kShapes + R"(, "method": "density", "gravity": [0.3, -0.954], "seed": 3})",
+          "{" + circle + R"(, "method": "density", "seed": 4})",
+          "{" + sizes + R"(, "method": "density", "seed": 7})",
+          "{" + kBox + ", " + kTwoLayers + R"(, "method": "density", "seed": 5})"};
+}
+
+// Scene `text` packed with Pack_params::*flag off, then on.
+std::pair<Packing, Packing> off_and_on(const std::string& text, bool Pack_params::*flag) {
+  Scene s = parse_scene(text, "t", "");
+  s.params.*flag = false;
+  Packing a = pack(s.domain, s.params);
+  s.params.*flag = true;
+  return {std::move(a), pack(s.domain, s.params)};
+}
+
+}  // namespace
+
+// Density's source pairs are evaluated by both threads (Pack_params::helper_thread) or
+// by the packer's alone; their points go to the heap in the walk's order either way, so
+// the packings are the same bit for bit.
+TEST(Density, HelperThreadChangesNoPacking) {
+  for (const std::string& text : density_scenes()) {
+    const auto [a, b] = off_and_on(text, &Pack_params::helper_thread);
     ASSERT_GT(a.particles.count(), 10u) << text;
     EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles)) << text;
     EXPECT_EQ(a.stats.pairs_evaluated, b.stats.pairs_evaluated) << text;
@@ -158,24 +174,8 @@ TEST(Density, HelperThreadChangesNoPacking) {
 // the same order (a pair found from its other source first swaps them), and the same
 // pairs intersected; only dead pairs are no longer met.
 TEST(Density, PartnerListsChangeNoPacking) {
-  const std::string circle = R"j("domain": {"type": "circle", "radius": 22, "vertices": 120},
-      "particles": {"shapes": [{"type": "regular", "vertices": 6, "jitter": 5}], "size": {"fixed": 1.6}},
-      "max_particles": 160)j";
-  const std::string sizes = R"j("domain": {"type": "rectangle", "width": 30, "height": 24}, "particles": {"shapes":
-      [{"type": "regular", "vertices": 5, "jitter": 5}, {"type": "random_convex", "min_vertices": 4, "max_vertices": 8}],
-      "size": {"distribution": "uniform", "min": 0.8, "max": 2.4}}, "max_particles": 200)j";
-  const std::vector<std::string> scenes = {
-      "{" + kBox + ", " + kShapes + R"(, "method": "density", "seed": 2})",
-      "{" + kHoledL + ", " + kShapes + R"(, "method": "density", "gravity": [0.3, -0.954], "seed": 3})",
-      "{" + circle + R"(, "method": "density", "seed": 4})",
-      "{" + sizes + R"(, "method": "density", "seed": 7})",
-      "{" + kBox + ", " + kTwoLayers + R"(, "method": "density", "seed": 5})"};
-  for (const std::string& text : scenes) {
-    Scene s = parse_scene(text, "t", "");
-    s.params.partner_lists = false;
-    const Packing a = pack(s.domain, s.params);
-    s.params.partner_lists = true;
-    const Packing b = pack(s.domain, s.params);
+  for (const std::string& text : density_scenes()) {
+    const auto [a, b] = off_and_on(text, &Pack_params::partner_lists);
     ASSERT_GT(a.particles.count(), 10u) << text;
     EXPECT_EQ(particles_wkt(a.particles), particles_wkt(b.particles)) << text;
     EXPECT_EQ(a.sources, b.sources) << text;

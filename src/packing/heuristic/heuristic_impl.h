@@ -40,7 +40,8 @@
 //  - a source's partners come from the particle grid and the boundary locator (only
 //    those closer than the polygon's diameter can both be touched); in gravity a pair of
 //    particles is evaluated when the walk reaches the later of the two, and only the loci edges
-//    within the pair's height band (its keys to the best so far) are intersected;
+//    within the pair's height band (its keys to the best so far) are intersected; density
+//    keeps each source's partners without its dead pairs (Partner_list);
 //  - walls enter the queue in chunks of at most 2 R_max, so that a long wall's
 //    partners and room are found locally; a pair still uses the whole wall's locus;
 //  - gravity computes the floors placements dirtied during the next polygon that walks
@@ -211,6 +212,11 @@ class Heuristic_packer : Placement_engine<K> {
     double cap = HUGE_VAL;    // the highest clearance within reach of both, bounded above
   };
   Stamped_table<Pair_room> m_pair_room;  // by pair key; never cleared
+  // A pair's key, whichever source comes first (elements: see Placement_engine).
+  static std::uint64_t pair_key(int el_a, int el_b) {
+    return std::uint64_t{static_cast<std::uint32_t>(std::min(el_a, el_b))} << 32 |
+           static_cast<std::uint32_t>(std::max(el_a, el_b));
+  }
   // The clearance a room test asks for: a little below the smallest inradius to come (of
   // the tier), so that the rounding of the clearance never prunes a valid centroid.
   double room_threshold() { return m_inradius_min * tier().factor * (1 - 1e-9); }
@@ -486,17 +492,16 @@ const std::vector<typename Heuristic_packer<K>::P>& Heuristic_packer<K>::locus(i
 
 template <class K>
 void Heuristic_packer<K>::evaluate(int el_a, int el_b, Polygon_entry& q) {
-  const std::uint64_t ka = static_cast<std::uint32_t>(std::min(el_a, el_b)),
-                      kb = static_cast<std::uint32_t>(std::max(el_a, el_b));
-  if (!m_pairs_done.insert(ka << 32 | kb).second) return;  // found from both sources (walls)
+  const std::uint64_t key = pair_key(el_a, el_b);
+  if (!m_pairs_done.insert(key).second) return;  // found from both sources (walls)
   if (el_a <= -10 && el_b <= -10 && one_hole_piece(wall_of(el_a), wall_of(el_b))) return;
   if (m_jobs_mode) {
-    m_pair_room.insert(ka << 32 | kb);  // here: evaluate_pair only looks it up
-    m_jobs.push_back({el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b)});
+    m_pair_room.insert(key);  // here: evaluate_pair only looks it up
+    m_jobs.push_back({el_a, el_b, key, key_or_wall(el_a), key_or_wall(el_b)});
     return;
   }
   m_found.clear();
-  evaluate_pair(el_a, el_b, ka << 32 | kb, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
+  evaluate_pair(el_a, el_b, key, key_or_wall(el_a), key_or_wall(el_b), q, m_main, m_found);
   for (Point_entry& e : m_found) {
     e.seq = m_seq++;
     m_heap.push(e);
@@ -721,8 +726,7 @@ const std::vector<int>& Heuristic_packer<K>::live_partners(int sid, Vec2 c, doub
   L.r = std::max(r, rq + m_rmax);
   m_active.query(c, L.r, [&](int j) {
     if (j == sid || !m_pactive[j] || norm(ps.center[j] - c) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
-    const std::uint64_t a = static_cast<std::uint32_t>(std::min(el, j)), b = static_cast<std::uint32_t>(std::max(el, j));
-    const Pair_room* m = m_pair_room.find(a << 32 | b);
+    const Pair_room* m = m_pair_room.find(pair_key(el, j));
     if (!(m && m->dead && threshold >= m->threshold)) L.ids.push_back(j);  // as pair_has_room's first test
   });
   return L.ids;
