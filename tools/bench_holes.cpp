@@ -45,7 +45,15 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--no-verify")) verify = false;
     else args.push_back(argv[i]);
   }
-  const int pairs = args.size() > 0 ? std::max(1, std::atoi(args[0].c_str())) : 15;
+  // A flag it does not know, or pairs that are not a count, is a usage error (not one pair).
+  const bool bad = args.size() > 3 || (!args.empty() && std::strspn(args[0].c_str(), "0123456789") != args[0].size()) ||
+                   std::any_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("-", 0) == 0; });
+  if (bad || (!args.empty() && std::atoi(args[0].c_str()) < 1)) {
+    std::fprintf(stderr, "usage: bench_holes [--room-at-end] [--no-verify] [pairs=15] [holes=data/bench_holes300.json] "
+                         "[box=data/bench_box200.json]\n");
+    return 2;
+  }
+  const int pairs = args.size() > 0 ? std::atoi(args[0].c_str()) : 15;
   const std::string holes_path = args.size() > 1 ? args[1] : "data/bench_holes300.json";
   const std::string box_path = args.size() > 2 ? args[2] : "data/bench_box200.json";
   try {
