@@ -414,9 +414,10 @@ class Heuristic_packer : Placement_engine<K> {
   // The active particles only, in the engine grid's cells and order: a source's partner
   // search skips the retired ones (most of a density cluster's inside) without a visit.
   Particle_grid m_active;
-  // Density on a dense grid: per particle source, its partners as m_active's query
-  // reports them (row-major cells, newest first), for any polygon still to come (within
-  // 2 m_reach), without the pairs dead then (dead stays dead). A visit takes those in
+  // Density on a dense grid: per source (a particle or a wall chunk), its particle
+  // partners as m_active's query reports them (row-major cells, newest first), for any
+  // polygon still to come (within 2 m_reach), without the pairs dead then (dead stays
+  // dead: clearance only falls, the inradius to come only rises). A visit takes those in
   // the cells of its own query, which are among the list's: the same pairs in the same
   // order, without the grid's cells and the dead pairs (92 % of the pairs met at 3 000
   // pentagons). Rebuilt after a particle is placed near (any that could enter its cells
