@@ -419,8 +419,8 @@ class Heuristic_packer : Placement_engine<K> {
   // polygon still to come (within 2 m_reach), without the pairs dead then (dead stays
   // dead: clearance only falls, the inradius to come only rises). A visit takes those in
   // the cells of its own query, which are among the list's: the same pairs in the same
-  // order, without the grid's cells and the dead pairs (92 % of the pairs met at 3 000
-  // pentagons). Rebuilt after a particle is placed near (any that could enter its cells
+  // order, without the grid's cells and the dead pairs (3 000 pentagons: 3.46 M of the
+  // 7.20 M pairs met, 0.23 M of 3.97 M with the lists). Rebuilt after a particle is placed near (any that could enter its cells
   // or be a partner), or when the visit's query reaches beyond the list's.
   struct Partner_list {
     std::vector<int> ids;
