@@ -46,9 +46,10 @@ int main(int argc, char** argv) {
     else args.push_back(argv[i]);
   }
   // A flag it does not know, or pairs that are not a count, is a usage error (not one pair).
-  const bool bad = args.size() > 3 || (!args.empty() && std::strspn(args[0].c_str(), "0123456789") != args[0].size()) ||
-                   std::any_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("-", 0) == 0; });
-  if (bad || (!args.empty() && std::atoi(args[0].c_str()) < 1)) {
+  const bool count = args.empty() || (args[0].find_first_not_of("0123456789") == std::string::npos &&
+                                      std::atoi(args[0].c_str()) >= 1);
+  if (!count || args.size() > 3 ||
+      std::any_of(args.begin(), args.end(), [](const std::string& a) { return a.rfind("-", 0) == 0; })) {
     std::fprintf(stderr, "usage: bench_holes [--room-at-end] [--no-verify] [pairs=15] [holes=data/bench_holes300.json] "
                          "[box=data/bench_box200.json]\n");
     return 2;

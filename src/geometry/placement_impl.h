@@ -212,11 +212,7 @@ std::optional<typename K::Point_2> place_in(const Element& d, const Element& e, 
     // Not under Epeck: a lazy point whose exact value an earlier call computed has a
     // tighter approximation, which could round a later candidate differently.
     if (std::is_same<K, CGAL::Epeck>::value) return -1;
-    // The shape first: a fit's steps resize it against the same elements, whose points
-    // (a hole piece's 64) then need no comparison.
-    for (int k = 0; k < Placement_scratch<K>::cached; ++k)
-      if (same_points(scratch.cache[k].shape, shape) && same_points(scratch.cache[k].element, a)) return k;
-    return -1;
+    return cached_slot(scratch, a, shape);
   };
   auto victim = [&](int keep) {
     int v = keep == 0 ? 1 : 0;

@@ -62,14 +62,23 @@ inline bool same_points(const std::vector<Vec2>& v, Poly_view p) {
          std::equal(v.begin(), v.end(), p.p, [](Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; });
 }
 
+/// The cache slot of the locus of `element` with the particle offsets `shape`, if the
+/// scratch still holds it; else -1.
+template <class K>
+int cached_slot(const Placement_scratch<K>& scratch, Poly_view element, Poly_view shape) {
+  // The shape first: a fit's steps resize it against the same elements, whose points (a
+  // hole piece's 64) then need no comparison.
+  for (int k = 0; k < Placement_scratch<K>::cached; ++k)
+    if (same_points(scratch.cache[k].shape, shape) && same_points(scratch.cache[k].element, element)) return k;
+  return -1;
+}
 /// The locus of `element` with the particle offsets `shape` that place() last built, if
 /// the scratch still holds it; else null.
 template <class K>
 const std::vector<typename K::Point_2>* cached_locus(const Placement_scratch<K>& scratch, Poly_view element,
                                                     Poly_view shape) {
-  for (const auto& c : scratch.cache)
-    if (same_points(c.shape, shape) && same_points(c.element, element)) return &c.locus;
-  return nullptr;
+  const int k = cached_slot(scratch, element, shape);
+  return k >= 0 ? &scratch.cache[k].locus : nullptr;
 }
 
 /// Alg. 3: the reference point c of the new particle (vertex offsets `shape`) such

@@ -366,6 +366,10 @@ class Heuristic_packer : Placement_engine<K> {
   /// The tier a polygon of inradius `inr` walks (gravity; density: 0), created on first use.
   int tier_for(double inr);
   void mark_dirty_near(Vec2 c, double r);
+  /// f(s, k0, k1) for each segment s near c (within reach) with its chunks k0..k1 that
+  /// lie within reach of c along it.
+  template <class F>
+  void chunks_near(Vec2 c, double reach, F&& f);
   // Density's retirement test of particle sid (see place_one): due, and if so, the next
   // one is scheduled.
   // Polygons are counted by m_stamp (one per list entry tried).
@@ -433,6 +437,14 @@ class Heuristic_packer : Placement_engine<K> {
   /// Source sid's list (a particle, or wall chunk -1 - sid: centre, half length) for a
   /// query of radius r about c.
   const std::vector<int>& live_partners(int sid, Vec2 c, double half, double r);
+  /// f(j) for the active particles m_active.query(c, r) reports near source sid (centre c,
+  /// half length or radius `half`), in its order: from sid's list where there are lists.
+  template <class F>
+  void partners_of(int sid, Vec2 c, double half, double r, F&& f) {
+    if (!m_lists) return m_active.query(c, r, f);
+    for (int j : live_partners(sid, c, half, r))
+      if (m_active.reports(m_out.particles.center[j], c, r)) f(j);
+  }
   void stale_partners_near(int id);
   std::vector<Tier> m_tiers;
   int m_tier = 0;  // the current polygon's
@@ -513,7 +525,7 @@ template <class K>
 void Heuristic_packer<K>::evaluate_pair(int el_a, int el_b, std::uint64_t key, double ka, double kb,
                                         const Polygon_entry& q, Pair_scratch& S, std::vector<Point_entry>& out) {
   Pair_room* pr = nullptr;
-  if (m_jobs_mode) {  // the tests evaluate() makes in gravity's own walk after a discard
+  if (m_jobs_mode) {  // queued pairs: their room test (gravity: and clearance) first
     pr = m_pair_room.find(key);
     if (!pair_has_room(el_a, el_b, *pr, S)) {
       ++S.without_room;
@@ -741,11 +753,11 @@ void Heuristic_packer<K>::stale_partners_near(int id) {
   const auto& ps = m_out.particles;
   const double r = (ps.radius[id] + 2 * m_rmax + 2 * m_reach0 + 2 * m_active.cell_size()) * (1 + 1e-6);
   m_active.query(ps.center[id], r, [&](int j) { m_partners[j].r = -1; });
-  // A chunk's the same about its middle, a half length for its radius: the segments within
-  // that (per axis) times sqrt 2, all their chunks.
-  near_segments(ps.center[id], 1.5 * (r + m_chunk_half), m_near);
-  for (int s : m_near)
-    for (int k = m_seg_chunk[s]; k < m_seg_chunk[s + 1]; ++k) m_chunk_partners[k].r = -1;
+  // A chunk's the same about its middle, a half length for its radius: the chunks whose
+  // middles lie within that (per axis) times sqrt 2.
+  chunks_near(ps.center[id], 1.5 * (r + m_chunk_half), [&](int, int k0, int k1) {
+    for (int k = k0; k <= k1; ++k) m_chunk_partners[k].r = -1;
+  });
 }
 
 template <class K>
@@ -759,17 +771,24 @@ void Heuristic_packer<K>::mark_dirty_near(Vec2 c, double r) {
       if (m_density) m_space_next[j] = 0;
     }
   });
-  // Chunks: those of the segments near the new particle, within reach along them.
+  chunks_near(c, reach, [&](int s, int k0, int k1) {
+    m_near_stamp_s[s] = m_stamp;
+    for (int k = k0; k <= k1; ++k) mark_dirty(-1 - k);
+  });
+}
+
+template <class K>
+template <class F>
+void Heuristic_packer<K>::chunks_near(Vec2 c, double reach, F&& f) {
   near_segments(c, reach, m_near);
   for (int s : m_near) {
-    m_near_stamp_s[s] = m_stamp;
     const int k0 = m_seg_chunk[s], n = m_seg_chunk[s + 1] - k0;
     const Vec2 a = m_segs[s].a, t = m_segs[s].b - a;
     const double len = norm(t), u = dot(c - a, t) / len, w = reach + len / n;
     // Clamped in double first: a short segment far from c gives ratios beyond int.
     const int lo = static_cast<int>(std::clamp(std::floor((u - w) / len * n), 0.0, n - 1.0));
     const int hi = static_cast<int>(std::clamp(std::ceil((u + w) / len * n), 0.0, n - 1.0));
-    for (int k = lo; k <= hi; ++k) mark_dirty(-1 - (k0 + k));
+    f(s, k0 + lo, k0 + hi);
   }
 }
 
@@ -952,12 +971,8 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
           if (const int* head = m_visited_cells.find(static_cast<std::uint64_t>(k)))
             for (int n = *head; n > 0; n = m_vnodes[n - 1].second) partner(m_vnodes[n - 1].first);
         });
-      } else if (m_lists) {
-        const double r = rq + m_rmax;
-        for (int j : live_partners(sid, c, ps.radius[sid], r))
-          if (m_active.reports(ps.center[j], c, r)) partner(j);
       } else {
-        m_active.query(c, rq + m_rmax, [&](int j) {
+        partners_of(sid, c, ps.radius[sid], rq + m_rmax, [&](int j) {
           if (m_density || m_visited[j] == m_stamp) partner(j);
         });
       }
@@ -975,13 +990,7 @@ bool Heuristic_packer<K>::place_one(Polygon_entry& q) {
         if (norm(ps.center[j] - mid) > (rq + ps.radius[j]) * (1 + 1e-9)) return;
         evaluate(wall_elem(ch.seg), j, q);
       };
-      const double r = rq + m_rmax;
-      if (m_lists) {
-        for (int j : live_partners(sid, mid, half, r))
-          if (m_active.reports(ps.center[j], mid, r)) partner(j);
-      } else {
-        m_active.query(mid, r, partner);
-      }
+      partners_of(sid, mid, half, rq + m_rmax, partner);
       near_segments(mid, rq, m_near);
       for (int s : m_near)
         if (s != ch.seg && m_seg_active[s]) evaluate(wall_elem(ch.seg), wall_elem(s), q);
@@ -1175,6 +1184,7 @@ Packing Heuristic_packer<K>::run() {
     }
   }
   m_out.stats.list_polygons = static_cast<long>(inr_suffix.size());
+  if (!reach_suffix.empty()) m_reach0 = std::nextafter(reach_suffix[0], HUGE_VALF);  // as m_reach below
   std::size_t next = 0;  // the list entry, over all layers
   for (std::size_t li = 0; li < layers.size() && !m_out.stats.time_limited; ++li) {
     const Layer_params& L = layers[li];
@@ -1197,7 +1207,6 @@ Packing Heuristic_packer<K>::run() {
       m_inradius_min = std::nextafter(inr_suffix[next], 0.0f);
       m_area_min = std::nextafter(area_suffix[next], 0.0f) * (1 - 1e-9);
       m_reach = std::nextafter(reach_suffix[next], HUGE_VALF);
-      if (next == 0) m_reach0 = m_reach;
       // Its own inradius, less far more than a rounding repair's shrinking (< 4e-9).
       m_inradius_q = inradius_about(q.cand.view()) * (1 - 1e-8);
       m_tier = tier_for(m_inradius_q);
